@@ -1,0 +1,15 @@
+package org.reknit.model;
+
+/**
+ * A precondition, postcondition or applicability condition. {@code script} is the procedural JavaScript
+ * expression, possibly empty (which makes it unknown, never true); {@code symbolic} is its {@code s:strips}
+ * twin or null. {@code sufficient} only matters for postconditions.
+ */
+public record Condition(Kind kind, String script, SymbolicCondition symbolic, boolean sufficient,
+                        SourceLocation location) {
+    public enum Kind { PRECONDITION, POSTCONDITION, APPLICABILITY }
+
+    public boolean hasScript() {
+        return script != null && !script.isBlank();
+    }
+}

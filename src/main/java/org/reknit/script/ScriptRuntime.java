@@ -1,0 +1,68 @@
+package org.reknit.script;
+
+import java.util.List;
+import java.util.Optional;
+
+/**
+ * The one JavaScript runtime of an engine: a single global scope (init scripts, world state), scripts
+ * compiled once and cached, every call bounded in time and sandboxed unless the policy trusts the model.
+ * JS values cross this interface as opaque {@code Object} handles; use the helpers here to read them.
+ * Not thread-safe: one runtime per engine, used from one thread at a time.
+ */
+public interface ScriptRuntime extends AutoCloseable {
+
+    /** Compiles (or returns the cached compilation of) a source as a function of {@code parameters}. */
+    CompiledScript compile(String source, ScriptMode mode, List<String> parameters, String origin);
+
+    /** Calls a compiled script; for an expression the result is its value, for a program undefined. */
+    Object call(CompiledScript script, Object... arguments);
+
+    /** Calls a compiled expression as a condition: boolean gives TRUE/FALSE, undefined/null UNKNOWN. */
+    Truth condition(CompiledScript script, Object... arguments);
+
+    /** Runs a program in the global scope (init scripts, scenario events). */
+    void runGlobal(String program, String origin);
+
+    /** Evaluates an expression in the global scope (object values, scenario inputs). */
+    Object evalGlobal(String expression, String origin);
+
+    /** A problem in the syntax of a source, without running it: "line N: message", or empty. */
+    Optional<String> syntaxError(String source, ScriptMode mode);
+
+    /** A new empty JS object, e.g. a task instance's {@code $this}. */
+    Object newObject();
+
+    /** A property of a JS object; {@link #undefined()} if absent. */
+    Object get(Object object, String key);
+
+    void put(Object object, String key, Object value);
+
+    void remove(Object object, String key);
+
+    /** Own enumerable keys of a JS object, in JS order. */
+    List<String> keys(Object object);
+
+    Object undefined();
+
+    boolean isUndefined(Object value);
+
+    boolean isNull(Object value);
+
+    /** JavaScript {@code ===}. */
+    boolean identical(Object a, Object b);
+
+    /** A Java string, number or boolean as a JS value. */
+    Object fromJava(Object value);
+
+    /** The value as a Java String/Double/Boolean when it is a JS primitive, else null. */
+    Object toJava(Object value);
+
+    /** A short printable form, as the trace shows it. */
+    String display(Object value);
+
+    /** {@code typeof value}. */
+    String typeOf(Object value);
+
+    @Override
+    void close();
+}

@@ -1,0 +1,6 @@
+package org.reknit.trace;
+
+@FunctionalInterface
+public interface EventListener {
+    void on(TraceEvent event);
+}
