@@ -1,0 +1,105 @@
+package org.reknit.script;
+
+import org.graalvm.polyglot.PolyglotException;
+import org.graalvm.polyglot.SourceSection;
+import org.graalvm.polyglot.Value;
+
+/** Turns a polyglot exception into a {@link ScriptFailure} whose message a model author can act on. */
+final class FailureTranslator {
+    private static final String TRUST_HINT = "; run with --trust-scripts to allow Java and files";
+
+    private final JsHelpers helpers;
+    private final long timeoutMillis;
+
+    FailureTranslator(JsHelpers helpers, long timeoutMillis) {
+        this.helpers = helpers;
+        this.timeoutMillis = timeoutMillis;
+    }
+
+    ScriptFailure timeout(String origin) {
+        return new ScriptFailure(ScriptFailure.Reason.TIMEOUT, origin,
+                "ran longer than " + timeoutMillis + " ms and was stopped");
+    }
+
+    /**
+     * @param sourceName the name of the source the user wrote, to tell its lines from those of other scripts
+     * @param userLines  how many lines the user's source has (syntax errors past its end are reported on its last line)
+     */
+    ScriptFailure translate(PolyglotException e, String origin, String sourceName, int userLines) {
+        if (e.isInterrupted() || e.isCancelled()) {
+            return timeout(origin);
+        }
+        if (e.isSyntaxError()) {
+            return new ScriptFailure(ScriptFailure.Reason.SYNTAX, origin,
+                    syntaxMessage(e, sourceName, userLines));
+        }
+        if (e.isResourceExhausted()) {
+            return new ScriptFailure(ScriptFailure.Reason.THREW, origin,
+                    "ran out of resources: " + e.getMessage() + where(e, sourceName));
+        }
+        if (e.isHostException()) {
+            Throwable host = e.asHostException();
+            return new ScriptFailure(ScriptFailure.Reason.THREW, origin,
+                    "Java threw " + host.getClass().getName()
+                            + (host.getMessage() == null ? "" : ": " + host.getMessage()) + where(e, sourceName));
+        }
+        String message = guestMessage(e);
+        if (message.contains(SandboxPrelude.REFUSAL_MARK)) {
+            return new ScriptFailure(ScriptFailure.Reason.DENIED, origin, stripErrorPrefix(message) + where(e, sourceName));
+        }
+        if (looksLikeHostRefusal(message)) {
+            return new ScriptFailure(ScriptFailure.Reason.DENIED, origin,
+                    SandboxPrelude.REFUSAL_MARK + " it (" + message + ")" + TRUST_HINT + where(e, sourceName));
+        }
+        return new ScriptFailure(ScriptFailure.Reason.THREW, origin, message + where(e, sourceName));
+    }
+
+    /** "line N: message" for a syntax error, N counted in the user's source. */
+    static String syntaxMessage(PolyglotException e, String sourceName, int userLines) {
+        String text = e.getMessage() == null ? "syntax error" : e.getMessage();
+        int newline = text.indexOf('\n');
+        String first = newline < 0 ? text : text.substring(0, newline);
+        if (first.startsWith("SyntaxError: ")) {
+            first = first.substring("SyntaxError: ".length());
+        }
+        if (first.startsWith(sourceName + ":")) {
+            first = first.substring(sourceName.length() + 1).replaceFirst("^\\d+:\\d+\\s*", "");
+        }
+        SourceSection location = e.getSourceLocation();
+        int line = location == null ? 1 : location.getStartLine();
+        line = Math.max(1, Math.min(line, userLines));
+        return "line " + line + ": " + first;
+    }
+
+    private String guestMessage(PolyglotException e) {
+        Value thrown = e.getGuestObject();
+        if (thrown != null && !thrown.isNull() && !helpers.isError.execute(thrown).asBoolean()) {
+            return "threw " + helpers.display.execute(thrown).asString();
+        }
+        return e.getMessage() == null ? "threw an error" : e.getMessage();
+    }
+
+    private static boolean looksLikeHostRefusal(String message) {
+        return message.contains("Access to host class") || message.contains("Operation is not allowed")
+                || message.contains("host access") || message.contains("is not allowed");
+    }
+
+    private static String stripErrorPrefix(String message) {
+        return message.startsWith("Error: ") ? message.substring("Error: ".length()) : message;
+    }
+
+    /** " (line N)" in the user's own source, " (in NAME, line N)" in another one, or "". */
+    private static String where(PolyglotException e, String sourceName) {
+        for (PolyglotException.StackFrame frame : e.getPolyglotStackTrace()) {
+            SourceSection section = frame.getSourceLocation();
+            if (!frame.isGuestFrame() || section == null || section.getSource().isInternal()) {
+                continue;
+            }
+            String name = section.getSource().getName();
+            return name.equals(sourceName)
+                    ? " (line " + section.getStartLine() + ")"
+                    : " (in " + name + ", line " + section.getStartLine() + ")";
+        }
+        return "";
+    }
+}

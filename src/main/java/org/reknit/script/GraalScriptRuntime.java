@@ -1,0 +1,458 @@
+package org.reknit.script;
+
+import java.io.OutputStream;
+import java.io.InputStream;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.Optional;
+import java.util.regex.Pattern;
+import org.graalvm.polyglot.Context;
+import org.graalvm.polyglot.EnvironmentAccess;
+import org.graalvm.polyglot.HostAccess;
+import org.graalvm.polyglot.PolyglotAccess;
+import org.graalvm.polyglot.PolyglotException;
+import org.graalvm.polyglot.Source;
+import org.graalvm.polyglot.Value;
+import org.graalvm.polyglot.io.IOAccess;
+
+/**
+ * {@link ScriptRuntime} on GraalJS. One context is the one global scope. Sources are wrapped into
+ * non-strict functions of their parameters (so that scripts may assign globals, as under Nashorn)
+ * and evaluated once; calls execute the cached function. See docs/SCRIPTS.md for the sandbox and
+ * the timeout mechanism.
+ */
+public final class GraalScriptRuntime implements ScriptRuntime {
+    private static final Pattern IDENTIFIER = Pattern.compile("[A-Za-z_$][A-Za-z0-9_$]*");
+
+    private final ScriptPolicy policy;
+    private final Context context;
+    private final JsHelpers helpers;
+    private final FailureTranslator failures;
+    private final Watchdog watchdog;
+    private final Map<FunctionKey, Value> functions = new HashMap<>();
+    private final Map<ScriptKey, GraalCompiledScript> scripts = new HashMap<>();
+    private int compilations;
+    private int depth;
+    private boolean closed;
+
+    private record FunctionKey(ScriptMode mode, List<String> parameters, String source) {
+    }
+
+    private record ScriptKey(FunctionKey function, String origin) {
+    }
+
+    /** Script output ({@code print}, {@code console.log}) goes to standard error, keeping stdout for reports. */
+    public GraalScriptRuntime(ScriptPolicy policy) {
+        this(policy, System.err);
+    }
+
+    public GraalScriptRuntime(ScriptPolicy policy, OutputStream scriptOutput) {
+        this.policy = Objects.requireNonNull(policy, "policy");
+        this.context = policy.trusted() ? trustedContext(policy, scriptOutput) : sandboxedContext(policy, scriptOutput);
+        try {
+            if (!policy.trusted()) {
+                SandboxPrelude.install(context);
+            }
+            this.helpers = new JsHelpers(context);
+        } catch (RuntimeException e) {
+            context.close(true);
+            throw e;
+        }
+        long millis = policy.timeout() == null ? 0 : policy.timeout().toMillis();
+        this.failures = new FailureTranslator(helpers, millis);
+        this.watchdog = millis > 0 ? new Watchdog(context, policy.timeout(), "reknit-script-watchdog") : null;
+    }
+
+    private static Context sandboxedContext(ScriptPolicy policy, OutputStream out) {
+        return Context.newBuilder("js")
+                .engine(SharedEngines.forPolicy(policy))
+                .allowHostAccess(HostAccess.NONE)
+                .allowHostClassLookup(className -> false)
+                .allowHostClassLoading(false)
+                .allowIO(IOAccess.NONE)
+                .allowCreateThread(false)
+                .allowNativeAccess(false)
+                .allowCreateProcess(false)
+                .allowEnvironmentAccess(EnvironmentAccess.NONE)
+                .allowPolyglotAccess(PolyglotAccess.NONE)
+                .allowValueSharing(false)
+                .in(InputStream.nullInputStream())
+                .out(out)
+                .err(out)
+                .build();
+    }
+
+    private static Context trustedContext(ScriptPolicy policy, OutputStream out) {
+        return Context.newBuilder("js")
+                .engine(SharedEngines.forPolicy(policy))
+                .allowAllAccess(true)
+                .allowExperimentalOptions(true)
+                .option("js.nashorn-compat", "true")
+                .allowValueSharing(false)
+                .out(out)
+                .err(out)
+                .build();
+    }
+
+    public ScriptPolicy policy() {
+        return policy;
+    }
+
+    /** How many sources were turned into functions; tests use it to prove nothing compiles per call. */
+    int compilations() {
+        return compilations;
+    }
+
+    @Override
+    public CompiledScript compile(String source, ScriptMode mode, List<String> parameters, String origin) {
+        requireOpen();
+        Objects.requireNonNull(source, "source");
+        Objects.requireNonNull(mode, "mode");
+        Objects.requireNonNull(origin, "origin");
+        List<String> params = checkedParameters(parameters);
+        FunctionKey functionKey = new FunctionKey(mode, params, source);
+        ScriptKey scriptKey = new ScriptKey(functionKey, origin);
+        GraalCompiledScript cached = scripts.get(scriptKey);
+        if (cached != null) {
+            return cached;
+        }
+        Value function = functions.get(functionKey);
+        if (function == null) {
+            function = evaluateWrapper(functionKey, origin);
+            functions.put(functionKey, function);
+        }
+        GraalCompiledScript script = new GraalCompiledScript(source, params, mode, origin, function, this);
+        scripts.put(scriptKey, script);
+        return script;
+    }
+
+    private static List<String> checkedParameters(List<String> parameters) {
+        List<String> params = List.copyOf(parameters);
+        for (String p : params) {
+            if (!IDENTIFIER.matcher(p).matches()) {
+                throw new IllegalArgumentException("not a JavaScript parameter name: " + p);
+            }
+        }
+        if (params.stream().distinct().count() != params.size()) {
+            throw new IllegalArgumentException("duplicate parameter names: " + params);
+        }
+        return params;
+    }
+
+    private Value evaluateWrapper(FunctionKey key, String origin) {
+        Source wrapper = Source.newBuilder("js", wrap(key.source(), key.mode(), key.parameters()), origin).buildLiteral();
+        try {
+            Value function = context.eval(wrapper);
+            compilations++;
+            return function;
+        } catch (PolyglotException e) {
+            throw failures.translate(e, origin, origin, lineCount(key.source()));
+        }
+    }
+
+    /** The wrapper starts on the user's first line, so line numbers in errors are the user's. */
+    static String wrap(String source, ScriptMode mode, List<String> parameters) {
+        String params = String.join(",", parameters);
+        return switch (mode) {
+            case EXPRESSION -> "(function(" + params + "){ return (" + withoutTrailingSemicolons(source) + "\n); })";
+            case PROGRAM -> "(function(" + params + "){ " + source + "\n})";
+        };
+    }
+
+    /** Disco models often end a condition with ';', which is not part of the expression. */
+    static String withoutTrailingSemicolons(String source) {
+        int end = source.length();
+        while (end > 0 && (source.charAt(end - 1) == ';' || Character.isWhitespace(source.charAt(end - 1)))) {
+            end--;
+        }
+        return source.substring(0, end);
+    }
+
+    private static int lineCount(String source) {
+        int lines = 1;
+        for (int i = 0; i < source.length(); i++) {
+            if (source.charAt(i) == '\n') {
+                lines++;
+            }
+        }
+        return lines;
+    }
+
+    @Override
+    public Object call(CompiledScript script, Object... arguments) {
+        GraalCompiledScript own = own(script);
+        Value result = execute(own, arguments);
+        return own.mode() == ScriptMode.PROGRAM ? helpers.undefined : result;
+    }
+
+    @Override
+    public Truth condition(CompiledScript script, Object... arguments) {
+        GraalCompiledScript own = own(script);
+        Value result = execute(own, arguments);
+        if (result.isBoolean()) {
+            return Truth.of(result.asBoolean());
+        }
+        if (result.isNull()) {
+            return Truth.UNKNOWN;
+        }
+        throw new ScriptFailure(ScriptFailure.Reason.NOT_BOOLEAN, own.origin(),
+                "returned " + display(result) + ", not a boolean");
+    }
+
+    private GraalCompiledScript own(CompiledScript script) {
+        if (script instanceof GraalCompiledScript graal && graal.owner() == this) {
+            return graal;
+        }
+        throw new IllegalArgumentException("script was compiled by another runtime: " + script);
+    }
+
+    /** The hot path: no allocation beyond the call itself, two volatile writes and a CAS for the clock. */
+    private Value execute(GraalCompiledScript script, Object[] arguments) {
+        requireOpen();
+        if (watchdog == null || depth > 0) {
+            depth++;
+            try {
+                return script.function().execute(arguments);
+            } catch (PolyglotException e) {
+                throw failures.translate(e, script.origin(), script.origin(), Integer.MAX_VALUE);
+            } finally {
+                depth--;
+            }
+        }
+        long ticket = watchdog.start();
+        depth++;
+        Value result;
+        try {
+            result = script.function().execute(arguments);
+        } catch (PolyglotException e) {
+            boolean inTime = watchdog.finish(ticket);
+            throw inTime ? failures.translate(e, script.origin(), script.origin(), Integer.MAX_VALUE)
+                    : failures.timeout(script.origin());
+        } catch (RuntimeException | Error e) {
+            watchdog.finish(ticket);
+            throw e;
+        } finally {
+            depth--;
+        }
+        if (!watchdog.finish(ticket)) {
+            throw failures.timeout(script.origin());
+        }
+        return result;
+    }
+
+    @Override
+    public void runGlobal(String program, String origin) {
+        evalBounded(Source.newBuilder("js", program, origin).buildLiteral(), origin, lineCount(program));
+    }
+
+    @Override
+    public Object evalGlobal(String expression, String origin) {
+        String wrapped = "(" + withoutTrailingSemicolons(expression) + "\n)";
+        return evalBounded(Source.newBuilder("js", wrapped, origin).buildLiteral(), origin, lineCount(expression));
+    }
+
+    private Value evalBounded(Source source, String origin, int userLines) {
+        requireOpen();
+        boolean timed = watchdog != null && depth == 0;
+        long ticket = timed ? watchdog.start() : 0;
+        depth++;
+        Value result;
+        try {
+            result = context.eval(source);
+        } catch (PolyglotException e) {
+            boolean inTime = !timed || watchdog.finish(ticket);
+            throw inTime ? failures.translate(e, origin, origin, userLines) : failures.timeout(origin);
+        } catch (RuntimeException | Error e) {
+            if (timed) {
+                watchdog.finish(ticket);
+            }
+            throw e;
+        } finally {
+            depth--;
+        }
+        if (timed && !watchdog.finish(ticket)) {
+            throw failures.timeout(origin);
+        }
+        return result;
+    }
+
+    @Override
+    public Optional<String> syntaxError(String source, ScriptMode mode) {
+        requireOpen();
+        String name = "syntax-check";
+        Source wrapper = Source.newBuilder("js", wrap(source, mode, List.of()), name).buildLiteral();
+        try {
+            context.parse(wrapper);
+            return Optional.empty();
+        } catch (PolyglotException e) {
+            if (!e.isSyntaxError()) {
+                throw e;
+            }
+            return Optional.of(FailureTranslator.syntaxMessage(e, name, lineCount(source)));
+        }
+    }
+
+    @Override
+    public Object newObject() {
+        requireOpen();
+        return helpers.newObject.execute();
+    }
+
+    @Override
+    public Object get(Object object, String key) {
+        Value o = value(object);
+        if (!o.hasMembers()) {
+            return helpers.undefined;
+        }
+        Value member = o.getMember(key);
+        return member == null ? helpers.undefined : member;
+    }
+
+    @Override
+    public void put(Object object, String key, Object value) {
+        Value o = value(object);
+        if (!o.hasMembers()) {
+            throw new IllegalArgumentException("cannot set '" + key + "' on " + display(o) + ": not an object");
+        }
+        o.putMember(key, value);
+    }
+
+    @Override
+    public void remove(Object object, String key) {
+        Value o = value(object);
+        if (o.hasMembers()) {
+            o.removeMember(key);
+        }
+    }
+
+    @Override
+    public List<String> keys(Object object) {
+        Value o = value(object);
+        if (!o.hasMembers()) {
+            return List.of();
+        }
+        Value array = helpers.keys.execute(o);
+        List<String> keys = new ArrayList<>((int) array.getArraySize());
+        for (long i = 0; i < array.getArraySize(); i++) {
+            keys.add(array.getArrayElement(i).asString());
+        }
+        return keys;
+    }
+
+    @Override
+    public Object undefined() {
+        return helpers.undefined;
+    }
+
+    /** Java null counts as undefined: it is what an absent value looks like on the Java side. */
+    @Override
+    public boolean isUndefined(Object value) {
+        if (value == null) {
+            return true;
+        }
+        Value v = value(value);
+        return v.isNull() && helpers.isUndefined.execute(v).asBoolean();
+    }
+
+    @Override
+    public boolean isNull(Object value) {
+        if (value == null) {
+            return false;
+        }
+        Value v = value(value);
+        return v.isNull() && !helpers.isUndefined.execute(v).asBoolean();
+    }
+
+    @Override
+    public boolean identical(Object a, Object b) {
+        return helpers.same.execute(value(a), value(b)).asBoolean();
+    }
+
+    @Override
+    public Object fromJava(Object value) {
+        requireOpen();
+        if (value == null || value instanceof String || value instanceof Boolean) {
+            return context.asValue(value);
+        }
+        if (value instanceof Character c) {
+            return context.asValue(String.valueOf(c));
+        }
+        if (value instanceof Number n) {
+            return context.asValue(n.doubleValue());
+        }
+        if (value instanceof Value v) {
+            return value(v);
+        }
+        throw new IllegalArgumentException("not a string, number or boolean: " + value.getClass().getName());
+    }
+
+    @Override
+    public Object toJava(Object value) {
+        if (value == null) {
+            return null;
+        }
+        Value v = value(value);
+        if (v.isBoolean()) {
+            return v.asBoolean();
+        }
+        if (v.isString()) {
+            return v.asString();
+        }
+        if (v.isNumber() && v.fitsInDouble()) {
+            return v.asDouble();
+        }
+        return null;
+    }
+
+    @Override
+    public String display(Object value) {
+        if (value == null) {
+            return "undefined";
+        }
+        return helpers.display.execute(value(value)).asString();
+    }
+
+    @Override
+    public String typeOf(Object value) {
+        if (value == null) {
+            return "undefined";
+        }
+        return helpers.typeOf.execute(value(value)).asString();
+    }
+
+    /** A handle from this runtime, or a Java string/number/boolean to convert. */
+    private Value value(Object object) {
+        requireOpen();
+        if (object == null) {
+            return helpers.undefined;
+        }
+        if (object instanceof Value v) {
+            if (v.getContext() != null && !v.getContext().equals(context)) {
+                throw new IllegalArgumentException("value belongs to another script runtime: " + v);
+            }
+            return v;
+        }
+        return context.asValue(object);
+    }
+
+    private void requireOpen() {
+        if (closed) {
+            throw new IllegalStateException("the script runtime is closed");
+        }
+    }
+
+    @Override
+    public void close() {
+        if (closed) {
+            return;
+        }
+        closed = true;
+        if (watchdog != null) {
+            watchdog.close();
+        }
+        context.close(true);
+    }
+}
