@@ -1,0 +1,130 @@
+package org.reknit.model.load;
+
+import java.io.IOException;
+import java.io.StringReader;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.AbstractMap;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Properties;
+import org.reknit.model.ModelSet;
+import org.reknit.model.SourceLocation;
+import org.reknit.model.TaskModel;
+
+/**
+ * Loads CEA-2018 task models (standard or Disco extension namespace, with the optional symbolic layer)
+ * as one {@link ModelSet}: reads each file, checks it against the schema, resolves references across
+ * the files and checks their meaning. Every problem found is reported, each with file, line and column.
+ * JavaScript syntax is not checked here (the model layer has no script engine).
+ */
+public final class ModelLoader {
+    private final LoaderLimits limits;
+
+    public ModelLoader() {
+        this(LoaderLimits.DEFAULT);
+    }
+
+    public ModelLoader(LoaderLimits limits) {
+        this.limits = limits;
+    }
+
+    /** Loads the files in order; a {@code Foo.properties} beside {@code Foo.xml} is read as its companion. */
+    public LoadResult load(List<Path> files) {
+        List<Source> sources = new ArrayList<>();
+        Diagnostics diagnostics = new Diagnostics();
+        for (Path file : files) {
+            String name = file.toString();
+            byte[] content = readBounded(file, diagnostics);
+            if (content == null) continue;
+            sources.add(new Source(name, content, companionProperties(file, diagnostics)));
+        }
+        return loadSources(sources, diagnostics);
+    }
+
+    public LoadResult loadString(String fileName, String xml) {
+        return loadStrings(List.of(new AbstractMap.SimpleEntry<>(fileName, xml)));
+    }
+
+    /** Loads in-memory documents in order (file name to XML text), as {@link #load} does files. */
+    public LoadResult loadStrings(List<Map.Entry<String, String>> documents) {
+        Diagnostics diagnostics = new Diagnostics();
+        List<Source> sources = new ArrayList<>();
+        for (Map.Entry<String, String> d : documents) {
+            byte[] content = d.getValue().getBytes(StandardCharsets.UTF_8);
+            if (content.length > limits.maxFileBytes()) {
+                diagnostics.error(new SourceLocation(d.getKey(), 0, 0), tooBig(content.length));
+                continue;
+            }
+            sources.add(new Source(d.getKey(), content, Map.of()));
+        }
+        return loadSources(sources, diagnostics);
+    }
+
+    private LoadResult loadSources(List<Source> sources, Diagnostics diagnostics) {
+        List<TaskModel> models = new ArrayList<>();
+        for (Source s : sources) {
+            TaskModel model = new DocumentReader(s.name, diagnostics, limits).read(s.content, s.properties);
+            if (model == null) continue; // not a task model at all: a schema check would only repeat that
+            SchemaCheck.check(s.name, s.content, diagnostics);
+            models.add(model);
+        }
+        List<TaskModel> resolved = TaskRefResolver.resolve(models, diagnostics);
+        new MeaningCheck(resolved, diagnostics).run();
+        List<org.reknit.model.Diagnostic> sorted = DiagnosticOrder.sort(diagnostics.all(), sources.stream().map(s -> s.name).toList());
+        return new LoadResult(resolved, sorted, new ModelSet(resolved));
+    }
+
+    private byte[] readBounded(Path file, Diagnostics diagnostics) {
+        SourceLocation at = new SourceLocation(file.toString(), 0, 0);
+        try {
+            if (Files.isDirectory(file)) {
+                diagnostics.error(at, "is a directory, not a model file");
+                return null;
+            }
+            long size = Files.size(file);
+            if (size > limits.maxFileBytes()) {
+                diagnostics.error(at, tooBig(size));
+                return null;
+            }
+            return Files.readAllBytes(file);
+        } catch (NoSuchFileException e) {
+            diagnostics.error(at, "no such file");
+        } catch (IOException | SecurityException e) {
+            diagnostics.error(at, "cannot read the file: " + e.getMessage());
+        }
+        return null;
+    }
+
+    private String tooBig(long size) {
+        return "the file is " + size + " bytes; models larger than " + limits.maxFileBytes() + " bytes are refused";
+    }
+
+    private Map<String, String> companionProperties(Path file, Diagnostics diagnostics) {
+        String name = file.getFileName().toString();
+        if (!name.endsWith(".xml")) return Map.of();
+        Path companion = file.resolveSibling(name.substring(0, name.length() - 4) + ".properties");
+        if (!Files.isRegularFile(companion)) return Map.of();
+        try {
+            if (Files.size(companion) > limits.maxFileBytes()) {
+                diagnostics.error(new SourceLocation(companion.toString(), 0, 0), tooBig(Files.size(companion)));
+                return Map.of();
+            }
+            Properties p = new Properties();
+            p.load(new StringReader(Files.readString(companion, StandardCharsets.ISO_8859_1)));
+            Map<String, String> out = new LinkedHashMap<>();
+            for (String key : p.stringPropertyNames()) out.put(key, p.getProperty(key));
+            return out;
+        } catch (IOException | IllegalArgumentException e) {
+            diagnostics.error(new SourceLocation(companion.toString(), 0, 0), "cannot read the properties file: " + e.getMessage());
+            return Map.of();
+        }
+    }
+
+    private record Source(String name, byte[] content, Map<String, String> properties) {
+    }
+}
