@@ -1,0 +1,182 @@
+package org.reknit.engine;
+
+import java.util.ArrayList;
+import java.util.IdentityHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+import org.reknit.model.Binding;
+import org.reknit.model.Recipe;
+import org.reknit.model.Slot;
+import org.reknit.model.TaskClass;
+import org.reknit.script.CompiledScript;
+import org.reknit.script.ScriptFailure;
+import org.reknit.script.ScriptMode;
+import org.reknit.script.ScriptRuntime;
+import org.reknit.trace.EventStream;
+
+/**
+ * CETask's bindings: lazy, monotonic and gated by their dependencies. An identity binding ({@code $b.x})
+ * copies a defined value, and between two inputs also upward; any other expression waits until every
+ * {@code $step.slot} it mentions is defined; a value of {@code undefined} changes nothing; a task that
+ * occurred is never updated.
+ */
+final class BindingPropagator {
+    private static final Pattern REFERENCE = Pattern.compile("\\$([A-Za-z_][A-Za-z0-9_$]*)\\.([A-Za-z_][A-Za-z0-9_]*)");
+    private static final Pattern IDENTITY = Pattern.compile("\\s*\\$([A-Za-z_][A-Za-z0-9_$]*)\\.([A-Za-z_][A-Za-z0-9_]*)\\s*");
+    private static final int MAX_ROUNDS = 10;
+
+    private final ScriptRuntime runtime;
+    private final EventStream events;
+    private final Map<Binding, Prepared> prepared = new IdentityHashMap<>();
+
+    BindingPropagator(ScriptRuntime runtime, EventStream events) {
+        this.runtime = runtime;
+        this.events = events;
+    }
+
+    private record Ref(String target, String slot) { }
+
+    private static final class Prepared {
+        Ref identity;
+        List<Ref> dependencies;
+        CompiledScript script;
+        List<String> parameters;
+        String failure;
+    }
+
+    /** Applies the task-level bindings of a node that has not occurred. They are re-applied each time. */
+    void applyTaskBindings(Node node) {
+        if (node.occurred) return;
+        for (Binding b : node.task().bindings()) {
+            Prepared p = prepare(b, List.of("$this"));
+            if (p.failure != null) continue;
+            if (!dependenciesDefined(p, node, null)) continue;
+            Object value = evaluate(node, b, p, new Object[]{node.self()});
+            if (value != null && !runtime.isUndefined(value)) runtime.put(node.self(), b.targetSlot(), value);
+        }
+    }
+
+    /**
+     * Propagates the bindings of a node's recipe until nothing changes. Returns a conflict description if an
+     * identity binding met a different value already in place, else null.
+     */
+    String propagate(Node parent) {
+        Decomposition d = parent.decomposition;
+        if (d == null || d.recipe() == null || d.recipe().bindings().isEmpty()) return null;
+        Recipe recipe = d.recipe();
+        List<String> parameters = parameters(recipe);
+        String conflict = null;
+        for (int round = 0; round < MAX_ROUNDS; round++) {
+            boolean changed = false;
+            for (Binding b : recipe.bindings()) {
+                Node target = resolve(parent, b.target());
+                if (target == null || target.occurred || target.retried) continue;
+                Prepared p = prepare(b, parameters);
+                if (p.failure != null) continue;
+                if (p.identity != null) {
+                    Node source = resolve(parent, p.identity.target());
+                    if (source == null) continue;
+                    Object value = runtime.get(source.self(), p.identity.slot());
+                    Object current = runtime.get(target.self(), b.targetSlot());
+                    if (!runtime.isUndefined(value)) {
+                        if (runtime.isUndefined(current)) {
+                            runtime.put(target.self(), b.targetSlot(), value);
+                            changed = true;
+                        } else if (!runtime.identical(current, value) && conflict == null) {
+                            conflict = b.slotExpression() + " is " + runtime.display(current) + " but " + b.value().strip()
+                                    + " is " + runtime.display(value);
+                            events.emit(new EngineEvents.BindingConflict(parent.path(), b.slotExpression(), conflict));
+                        }
+                    } else if (!runtime.isUndefined(current) && !source.occurred
+                            && isInput(target.task(), b.targetSlot()) && isInput(source.task(), p.identity.slot())) {
+                        runtime.put(source.self(), p.identity.slot(), current);
+                        changed = true;
+                    }
+                    continue;
+                }
+                if (!runtime.isUndefined(runtime.get(target.self(), b.targetSlot()))) continue;
+                if (!dependenciesDefined(p, parent, d)) continue;
+                Object value = evaluate(parent, b, p, arguments(parent, d, recipe));
+                if (value != null && !runtime.isUndefined(value)) {
+                    runtime.put(target.self(), b.targetSlot(), value);
+                    changed = true;
+                }
+            }
+            if (!changed) break;
+        }
+        return conflict;
+    }
+
+    private Object evaluate(Node owner, Binding b, Prepared p, Object[] args) {
+        try {
+            return runtime.call(p.script, args);
+        } catch (ScriptFailure f) {
+            events.emit(new EngineEvents.ScriptError(owner.path(), owner.taskId(),
+                    "binding " + b.slotExpression() + " (" + b.location() + ")", f.getMessage()));
+            return null;
+        }
+    }
+
+    private boolean dependenciesDefined(Prepared p, Node parent, Decomposition d) {
+        for (Ref r : p.dependencies) {
+            Node n = r.target().equals("this") ? parent : d == null ? null : d.step(r.target());
+            if (n == null) return false;
+            if (runtime.isUndefined(runtime.get(n.self(), r.slot()))) return false;
+        }
+        return true;
+    }
+
+    private static Node resolve(Node parent, String target) {
+        if (target.equals("this")) return parent;
+        return parent.decomposition == null ? null : parent.decomposition.step(target);
+    }
+
+    private static boolean isInput(TaskClass task, String slot) {
+        for (Slot s : task.inputs()) if (s.name().equals(slot)) return true;
+        return false;
+    }
+
+    static List<String> parameters(Recipe recipe) {
+        List<String> ps = new ArrayList<>();
+        ps.add("$this");
+        for (var s : recipe.steps()) ps.add("$" + s.name());
+        return ps;
+    }
+
+    private Object[] arguments(Node parent, Decomposition d, Recipe recipe) {
+        Object[] args = new Object[recipe.steps().size() + 1];
+        args[0] = parent.self();
+        for (int i = 0; i < recipe.steps().size(); i++) {
+            Node n = d.step(recipe.steps().get(i).name());
+            args[i + 1] = n == null ? runtime.undefined() : n.self();
+        }
+        return args;
+    }
+
+    private Prepared prepare(Binding b, List<String> parameters) {
+        Prepared p = prepared.get(b);
+        if (p != null) return p;
+        p = new Prepared();
+        Matcher id = IDENTITY.matcher(b.value());
+        if (id.matches()) {
+            p.identity = new Ref(id.group(1), id.group(2));
+            p.dependencies = List.of(p.identity);
+        } else {
+            List<Ref> deps = new ArrayList<>();
+            Matcher m = REFERENCE.matcher(b.value());
+            while (m.find()) deps.add(new Ref(m.group(1), m.group(2)));
+            p.dependencies = deps;
+            try {
+                p.script = runtime.compile(b.value().strip(), ScriptMode.EXPRESSION, parameters,
+                        b.location() + ": binding " + b.slotExpression());
+            } catch (ScriptFailure f) {
+                p.failure = f.getMessage();
+            }
+        }
+        prepared.put(b, p);
+        return p;
+    }
+}

@@ -1,0 +1,131 @@
+package org.reknit.engine;
+
+import java.util.ArrayList;
+import java.util.IdentityHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+import org.reknit.model.Condition;
+import org.reknit.model.Recipe;
+import org.reknit.model.TaskClass;
+import org.reknit.script.CompiledScript;
+import org.reknit.script.ScriptFailure;
+import org.reknit.script.ScriptMode;
+import org.reknit.script.ScriptRuntime;
+import org.reknit.script.Truth;
+import org.reknit.trace.EventStream;
+
+/**
+ * Evaluates conditions with CETask's strict three-valued rule: a condition that mentions an undefined
+ * {@code $this.slot} of its task is unknown and is not run. Each condition is prepared once (compiled,
+ * its slot references found); a condition that ran past its time budget is not run again, so one bad
+ * condition cannot stall every later tick.
+ */
+final class ConditionEvaluator {
+    private static final Pattern THIS_SLOT = Pattern.compile("\\$this\\.([A-Za-z_][A-Za-z0-9_]*)");
+    private static final List<String> THIS_ONLY = List.of("$this");
+
+    private final ScriptRuntime runtime;
+    private final EventStream events;
+    private final Map<Condition, Prepared> prepared = new IdentityHashMap<>();
+
+    ConditionEvaluator(ScriptRuntime runtime, EventStream events) {
+        this.runtime = runtime;
+        this.events = events;
+    }
+
+    private static final class Prepared {
+        final CompiledScript script;
+        final List<String> strictSlots;
+        boolean timedOut;
+        final String failure;
+
+        Prepared(CompiledScript script, List<String> strictSlots, String failure) {
+            this.script = script;
+            this.strictSlots = strictSlots;
+            this.failure = failure;
+        }
+    }
+
+    /** Evaluates, records on the node and puts an event on the stream. A null condition is unknown, unrecorded. */
+    Truth evaluate(Node node, Condition condition, Recipe recipe) {
+        if (condition == null) return Truth.UNKNOWN;
+        Prepared p = prepare(node.task(), condition);
+        Truth value;
+        boolean strictSkip = false;
+        if (p.script == null) {
+            value = Truth.UNKNOWN;
+            if (p.failure != null) scriptError(node, condition, p.failure);
+        } else if (p.timedOut) {
+            value = Truth.UNKNOWN;
+        } else if (anyUndefined(node, p.strictSlots)) {
+            value = Truth.UNKNOWN;
+            strictSkip = true;
+        } else {
+            try {
+                value = runtime.condition(p.script, node.self());
+            } catch (ScriptFailure f) {
+                if (f.reason() == ScriptFailure.Reason.TIMEOUT) p.timedOut = true;
+                scriptError(node, condition, f.getMessage());
+                value = Truth.UNKNOWN;
+            }
+        }
+        if (condition.kind() != Condition.Kind.APPLICABILITY) node.record(condition.kind(), value);
+        else node.recordApplicability(recipe, value);
+        events.emit(new EngineEvents.ConditionEvaluated(node.path(), node.taskId(), label(condition.kind()),
+                recipe == null ? null : recipe.id(), value.name().toLowerCase(), strictSkip));
+        return value;
+    }
+
+    private void scriptError(Node node, Condition condition, String message) {
+        events.emit(new EngineEvents.ScriptError(node.path(), node.taskId(), label(condition.kind()) + " of "
+                + node.taskId() + " (" + condition.location() + ")", message));
+    }
+
+    static String label(Condition.Kind kind) {
+        return switch (kind) {
+            case PRECONDITION -> "precondition";
+            case POSTCONDITION -> "postcondition";
+            case APPLICABILITY -> "applicability";
+        };
+    }
+
+    private boolean anyUndefined(Node node, List<String> slots) {
+        for (String s : slots) {
+            if (runtime.isUndefined(runtime.get(node.self(), s))) return true;
+        }
+        return false;
+    }
+
+    private Prepared prepare(TaskClass task, Condition condition) {
+        Prepared p = prepared.get(condition);
+        if (p != null) return p;
+        if (!condition.hasScript()) {
+            p = new Prepared(null, List.of(), null);
+        } else {
+            String origin = condition.location() + ": " + label(condition.kind()) + " of " + task.id();
+            try {
+                CompiledScript script = runtime.compile(condition.script().strip(), ScriptMode.EXPRESSION, THIS_ONLY, origin);
+                p = new Prepared(script, strictSlots(task, condition.script()), null);
+            } catch (ScriptFailure f) {
+                p = new Prepared(null, List.of(), f.getMessage());
+            }
+        }
+        prepared.put(condition, p);
+        return p;
+    }
+
+    /** The declared slots of the task that the source mentions as {@code $this.slot}. */
+    static List<String> strictSlots(TaskClass task, String source) {
+        Set<String> found = new LinkedHashSet<>();
+        Matcher m = THIS_SLOT.matcher(source);
+        while (m.find()) {
+            if (task.slot(m.group(1)) != null) found.add(m.group(1));
+        }
+        return new ArrayList<>(found);
+    }
+}

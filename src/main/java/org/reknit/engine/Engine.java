@@ -1,0 +1,499 @@
+package org.reknit.engine;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+
+import org.reknit.model.Condition;
+import org.reknit.model.ModelSet;
+import org.reknit.model.Recipe;
+import org.reknit.model.Script;
+import org.reknit.model.SourceLocation;
+import org.reknit.model.Slot;
+import org.reknit.model.Step;
+import org.reknit.model.TaskClass;
+import org.reknit.model.TaskModel;
+import org.reknit.model.TaskRef;
+import org.reknit.script.CompiledScript;
+import org.reknit.script.ScriptFailure;
+import org.reknit.script.ScriptMode;
+import org.reknit.script.ScriptRuntime;
+import org.reknit.script.Truth;
+import org.reknit.trace.EventStream;
+
+/**
+ * The reactive engine: executes a goal autonomously with CETask's semantics, one action per {@link #step()},
+ * and says exactly when and why it can go no further ({@link Breakdown}). The tree can be changed between
+ * steps through {@link TreeSurgery}, which is how repairs are spliced in.
+ */
+public final class Engine {
+    private static final List<String> THIS_ONLY = List.of("$this");
+    private static final TaskClass AGENDA_TASK = new TaskClass(new TaskRef("urn:reknit:agenda", "(agenda)"),
+            List.of(), List.of(), null, null, List.of(), List.of(), List.of(), Map.of(), SourceLocation.UNKNOWN);
+
+    private final ModelSet models;
+    private final ScriptRuntime runtime;
+    private final EventStream events;
+    private final EngineOptions options;
+    private final ConditionEvaluator conditions;
+    private final BindingPropagator bindings;
+    private final GroundingScripts groundingScripts;
+    private EngineHooks hooks = EngineHooks.NONE;
+    private final Node agenda;
+    private Node goal;
+    private int serials;
+    private int primitivesRun;
+    private int steps;
+    private final List<Node> executed = new ArrayList<>();
+
+    public Engine(ModelSet models, ScriptRuntime runtime, EventStream events, EngineOptions options) {
+        this.models = models;
+        this.runtime = runtime;
+        this.events = events;
+        this.options = options;
+        this.conditions = new ConditionEvaluator(runtime, events);
+        this.bindings = new BindingPropagator(runtime, events);
+        this.groundingScripts = new GroundingScripts(models, options);
+        this.agenda = new Node(serials++, AGENDA_TASK, null, null, null, runtime.newObject(), false);
+        this.agenda.decomposition = new Decomposition(null);
+    }
+
+    public ModelSet models() { return models; }
+
+    public ScriptRuntime runtime() { return runtime; }
+
+    public EventStream events() { return events; }
+
+    public EngineOptions options() { return options; }
+
+    public void setHooks(EngineHooks hooks) { this.hooks = hooks == null ? EngineHooks.NONE : hooks; }
+
+    /** Runs every model's init scripts, in load order, in the global scope. */
+    public void runInitScripts() {
+        for (TaskModel m : models.models()) {
+            for (Script s : m.initScripts()) runtime.runGlobal(s.text(), s.location() + ": init script");
+        }
+    }
+
+    /** Makes {@code task} the goal; {@code inputs} are JS values for its slots. */
+    public Node start(TaskClass task, Map<String, Object> inputs) {
+        if (goal != null) throw new IllegalStateException("the engine already has a goal");
+        goal = newNode(task, agenda, null, null, false);
+        for (Map.Entry<String, Object> e : inputs.entrySet()) runtime.put(goal.self(), e.getKey(), e.getValue());
+        agenda.decomposition.add(goal);
+        return goal;
+    }
+
+    public Node goal() { return goal; }
+
+    /** The hidden root above the goal; repair plans for the goal's own precondition are spliced under it. */
+    Node agenda() { return agenda; }
+
+    /** Primitives in the order they ran, repair steps included. */
+    public List<Node> executed() { return List.copyOf(executed); }
+
+    public int primitivesRun() { return primitivesRun; }
+
+    public TreeSurgery surgery() { return new TreeSurgery(this); }
+
+    // ---------------------------------------------------------------- stepping
+
+    /** Does the next thing: runs one primitive, or makes one change to the tree, or says why it cannot. */
+    public StepResult step() {
+        if (goal == null) throw new IllegalStateException("no goal: call start() first");
+        if (goal.isFinished()) return new StepResult.Finished(goal.status().isDone());
+        if (++steps > options.maxSteps()) return new StepResult.StepLimit(options.maxSteps());
+        Found found = visit(goal);
+        if (found instanceof Found.Execute ex) return execute(ex.node());
+        if (found instanceof Found.Progress p) return goal.isFinished()
+                ? new StepResult.Finished(goal.status().isDone()) : new StepResult.Progressed(p.what());
+        if (found instanceof Found.Stuck s) {
+            Breakdown b = s.breakdown();
+            events.emit(new EngineEvents.BreakdownDetected(b.kind().label(), b.node().path(), b.node().taskId(), b.detail()));
+            return new StepResult.BrokeDown(b);
+        }
+        if (found instanceof Found.Wait w) {
+            events.emit(new EngineEvents.Waiting(w.node().path(), w.node().taskId(), w.reason()));
+            return new StepResult.Waiting(w.node(), w.reason());
+        }
+        if (goal.isFinished()) return new StepResult.Finished(goal.status().isDone());
+        events.emit(new EngineEvents.Waiting(goal.path(), goal.taskId(), "nothing can be done"));
+        return new StepResult.Waiting(goal, "nothing can be done");
+    }
+
+    private sealed interface Found {
+        record Execute(Node node) implements Found { }
+        record Progress(String what) implements Found { }
+        record Stuck(Breakdown breakdown) implements Found { }
+        record Wait(Node node, String reason) implements Found { }
+        record Nothing() implements Found { }
+    }
+
+    private static final Found NOTHING = new Found.Nothing();
+
+    /** Depth first, left to right: the first thing to do at or below {@code n}, which is not finished. */
+    private Found visit(Node n) {
+        bindings.applyTaskBindings(n);
+        if (!n.isStarted()) {
+            if (!n.beforeFired) {
+                n.beforeFired = true;
+                hooks.before(n);
+            }
+            Condition post = n.task().postcondition();
+            if (post != null && post.sufficient() && conditions.evaluate(n, post, null) == Truth.TRUE) {
+                n.success = Boolean.TRUE;
+                n.complete = true;
+                finished(n, "its sufficient postcondition already holds");
+                return new Found.Progress("fortuitous success of " + n.path());
+            }
+            if (conditions.evaluate(n, n.task().precondition(), null) == Truth.FALSE) {
+                return new Found.Stuck(new Breakdown(BreakdownKind.PRECONDITION, n,
+                        "the precondition of " + n.taskId() + " is false"));
+            }
+        }
+        if (n.decomposition == null) {
+            List<Recipe> recipes = models.recipesFor(n.task().ref());
+            if (recipes.isEmpty()) return primitive(n);
+            return decompose(n, recipes);
+        }
+        return visitChildren(n);
+    }
+
+    private Found primitive(Node n) {
+        Object external = runtime.get(n.self(), "external");
+        if (runtime.isUndefined(external) ? false : Boolean.TRUE.equals(runtime.toJava(external))) {
+            return new Found.Wait(n, n.taskId() + " is for the user to do (external = true)");
+        }
+        for (Slot s : n.task().inputs()) {
+            if (optionalSlot(n.task(), s.name())) continue;
+            if (runtime.isUndefined(runtime.get(n.self(), s.name()))) {
+                return new Found.Wait(n, n.taskId() + " needs its input '" + s.name() + "'");
+            }
+        }
+        return new Found.Execute(n);
+    }
+
+    private boolean optionalSlot(TaskClass task, String slot) {
+        for (TaskModel m : models.models()) {
+            String v = m.properties().get(task.id() + "." + slot + "@optional");
+            if (v != null) return Boolean.parseBoolean(v.strip());
+        }
+        return false;
+    }
+
+    private Found decompose(Node n, List<Recipe> recipes) {
+        Recipe chosen = null;
+        Recipe unknown = null;
+        boolean any = false;
+        for (Recipe r : recipes) {
+            if (n.triedRecipes.contains(r)) continue;
+            any = true;
+            Truth t = conditions.evaluate(n, r.applicable(), r);
+            if (t == Truth.TRUE) {
+                chosen = r;
+                break;
+            }
+            if (t == Truth.UNKNOWN && unknown == null) unknown = r;
+        }
+        if (chosen == null) chosen = unknown;
+        if (chosen == null) {
+            if (!any) {
+                fail(n, "every recipe of " + n.taskId() + " was tried and failed");
+                return afterFailure(n, BreakdownKind.POSTCONDITION);
+            }
+            n.inapplicable = true;
+            return new Found.Stuck(new Breakdown(BreakdownKind.APPLICABILITY, n,
+                    "no recipe of " + n.taskId() + " is applicable"));
+        }
+        n.inapplicable = false;
+        applyRecipe(n, chosen);
+        return new Found.Progress("decomposed " + n.path() + " by " + chosen.id());
+    }
+
+    void applyRecipe(Node n, Recipe recipe) {
+        n.triedRecipes.add(recipe);
+        Decomposition d = new Decomposition(recipe);
+        n.decomposition = d;
+        List<Node> previous = new ArrayList<>();
+        java.util.Map<String, List<Node>> copies = new java.util.HashMap<>();
+        for (Step step : recipe.steps()) {
+            TaskClass task = step.task() == null ? null : models.task(step.task());
+            if (task == null) task = placeholder(step);
+            int max = step.maxOccurs() == Step.UNBOUNDED ? options.unboundedOccurs() : Math.max(1, step.maxOccurs());
+            max = Math.max(max, step.minOccurs());
+            List<Node> mine = new ArrayList<>();
+            for (int i = 0; i < max; i++) {
+                String name = i == 0 ? step.name() : step.name() + "$" + i;
+                Node child = newNode(task, n, name, step, i >= step.minOccurs());
+                if (recipe.ordered()) child.predecessors.addAll(previous);
+                else if (i > 0) child.predecessors.add(mine.get(i - 1));
+                d.add(child);
+                mine.add(child);
+                previous.add(child);
+            }
+            copies.put(step.name(), mine);
+        }
+        if (!recipe.ordered()) {
+            for (Step step : recipe.steps()) {
+                Node first = copies.get(step.name()).get(0);
+                for (String req : step.requires()) {
+                    List<Node> required = copies.get(req);
+                    if (required != null) first.predecessors.addAll(required);
+                }
+            }
+        }
+        events.emit(new EngineEvents.Decomposed(n.path(), n.taskId(), recipe.id()));
+        String conflict = bindings.propagate(n);
+        if (conflict != null) {
+            n.decomposition = null;
+            events.emit(new EngineEvents.BindingConflict(n.path(), recipe.id(), "recipe not applied: " + conflict));
+        }
+    }
+
+    private TaskClass placeholder(Step step) {
+        // A step without a task (extension namespace) matches any task; autonomously it can only occur.
+        return new TaskClass(new TaskRef("urn:reknit:any", "(any)"), List.of(), List.of(), null, null, List.of(),
+                List.of(), List.of(), Map.of(), step.location());
+    }
+
+    private Found visitChildren(Node n) {
+        Found stuck = null;
+        Found wait = null;
+        for (Node c : n.decomposition.children()) {
+            if (c.isFinished()) continue;
+            if (c.isBlocked()) continue;
+            if (c.isOptionalStep() && !c.isStarted()) continue;
+            Found f = visit(c);
+            if (f instanceof Found.Execute || f instanceof Found.Progress) return f;
+            if (f instanceof Found.Stuck && stuck == null) stuck = f;
+            if (f instanceof Found.Wait && wait == null) wait = f;
+        }
+        if (stuck != null) return stuck;
+        if (wait != null) return wait;
+        if (requiredChildrenDone(n)) return complete(n);
+        return NOTHING;
+    }
+
+    private static boolean requiredChildrenDone(Node n) {
+        for (Node c : n.decomposition.children()) {
+            NodeStatus s = c.status();
+            if (s.isDone() || s == NodeStatus.PASSED || s == NodeStatus.SUPERSEDED || s == NodeStatus.RETRIED) continue;
+            if (c.isOptionalStep() && !c.isStarted()) continue;
+            return false;
+        }
+        return true;
+    }
+
+    /** A decomposed node whose required steps are done: its postcondition gives the verdict. */
+    private Found complete(Node n) {
+        n.complete = true;
+        for (Node c : n.decomposition.children()) {
+            if (c.isOptionalStep() && !c.isStarted() && !c.isFinished()) c.passed = true;
+        }
+        Truth post = conditions.evaluate(n, n.task().postcondition(), null);
+        if (post == Truth.FALSE) {
+            n.success = Boolean.FALSE;
+            finished(n, "its postcondition is false");
+            return afterFailure(n, BreakdownKind.POSTCONDITION);
+        }
+        if (post == Truth.TRUE) n.success = Boolean.TRUE;
+        if (n.parent() != null) bindings.propagate(n.parent());
+        finished(n, null);
+        hooks.after(n);
+        return new Found.Progress("completed " + n.path());
+    }
+
+    private StepResult execute(Node n) {
+        if (hooks.beforePrimitive(primitivesRun + 1, n)) {
+            if (conditions.evaluate(n, n.task().precondition(), null) == Truth.FALSE) {
+                Breakdown b = new Breakdown(BreakdownKind.PRECONDITION, n, "the precondition of " + n.taskId() + " is false");
+                events.emit(new EngineEvents.BreakdownDetected(b.kind().label(), n.path(), n.taskId(), b.detail()));
+                return new StepResult.BrokeDown(b);
+            }
+        }
+        cloneModifiedInputs(n);
+        boolean ran = false;
+        String scriptFailure = null;
+        for (Script s : groundingScripts.candidates(n.task())) {
+            if (s.applicable() != null && !s.applicable().isBlank() && scriptDisabled(n, s)) continue;
+            try {
+                CompiledScript cs = runtime.compile(s.text(), ScriptMode.PROGRAM, THIS_ONLY,
+                        s.location() + ": grounding script of " + n.taskId());
+                runtime.call(cs, n.self());
+            } catch (ScriptFailure f) {
+                scriptFailure = f.getMessage();
+                events.emit(new EngineEvents.ScriptError(n.path(), n.taskId(), "grounding script of " + n.taskId()
+                        + " (" + s.location() + ")", f.getMessage()));
+            }
+            ran = true;
+            break;
+        }
+        n.occurred = true;
+        primitivesRun++;
+        executed.add(n);
+        runtime.put(n.self(), "when", runtime.fromJava((double) System.currentTimeMillis()));
+        events.emit(new EngineEvents.Executed(n.path(), n.taskId(), primitivesRun, n.isRepairStep(), ran));
+        Object success = runtime.get(n.self(), "success");
+        if (!runtime.isUndefined(success) && runtime.toJava(success) instanceof Boolean b) n.success = b;
+        if (scriptFailure != null) n.success = Boolean.FALSE;
+        Condition post = n.task().postcondition();
+        Truth value = conditions.evaluate(n, post, null);
+        if (value == Truth.FALSE) n.success = Boolean.FALSE;
+        else if (value == Truth.TRUE && n.success == null && post.sufficient()) n.success = Boolean.TRUE;
+        if (n.parent() != null) bindings.propagate(n.parent());
+        if (Boolean.FALSE.equals(n.success)) {
+            finished(n, scriptFailure != null ? "its grounding script failed: " + scriptFailure : "its postcondition is false");
+            Found f = afterFailure(n, BreakdownKind.POSTCONDITION);
+            if (f instanceof Found.Stuck s) {
+                Breakdown b = s.breakdown();
+                events.emit(new EngineEvents.BreakdownDetected(b.kind().label(), b.node().path(), b.node().taskId(), b.detail()));
+                return new StepResult.BrokeDown(b);
+            }
+            return new StepResult.Executed(n);
+        }
+        finished(n, null);
+        hooks.after(n);
+        return new StepResult.Executed(n);
+    }
+
+    private boolean scriptDisabled(Node n, Script s) {
+        try {
+            CompiledScript cs = runtime.compile(s.applicable().strip(), ScriptMode.EXPRESSION, THIS_ONLY,
+                    s.location() + ": script applicability of " + n.taskId());
+            return runtime.condition(cs, n.self()) == Truth.FALSE;
+        } catch (ScriptFailure f) {
+            events.emit(new EngineEvents.ScriptError(n.path(), n.taskId(), "script applicability", f.getMessage()));
+            return true;
+        }
+    }
+
+    private void cloneModifiedInputs(Node n) {
+        for (Slot in : n.task().inputs()) {
+            if (in.modified() == null) continue;
+            Object value = runtime.get(n.self(), in.name());
+            if (runtime.isUndefined(value) || runtime.isNull(value) || !"object".equals(runtime.typeOf(value))) continue;
+            Object copy = runtime.call(runtime.compile(
+                    "typeof v.clone === 'function' ? v.clone() : Object.assign(Object.create(Object.getPrototypeOf(v)), v)",
+                    ScriptMode.EXPRESSION, List.of("v"), "clone of a modified input"), value);
+            runtime.put(n.self(), in.modified(), copy);
+        }
+    }
+
+    // ---------------------------------------------------------------- failure and retry
+
+    private void fail(Node n, String reason) {
+        n.success = Boolean.FALSE;
+        finished(n, reason);
+    }
+
+    /**
+     * Disco's own recovery: the nearest ancestor with an untried recipe that is not inapplicable is retried.
+     * Only when there is none is the failure a breakdown (ancestors are failed later, if repair gives up).
+     */
+    private Found afterFailure(Node failed, BreakdownKind kind) {
+        for (Node a = failed.decomposition != null ? failed : failed.parent(); a != null && a != agenda; a = a.parent()) {
+            if (a.decomposition != null && a.decomposition.recipe() != null && hasUntriedRecipe(a)) {
+                retry(a);
+                return new Found.Progress("retried " + a.path());
+            }
+        }
+        return new Found.Stuck(new Breakdown(kind, failed, "the postcondition of " + failed.taskId() + " is false"));
+    }
+
+    private boolean hasUntriedRecipe(Node a) {
+        for (Recipe r : models.recipesFor(a.task().ref())) {
+            if (a.triedRecipes.contains(r)) continue;
+            Truth t = conditions.evaluate(a, r.applicable(), r);
+            if (t != Truth.FALSE) return true;
+        }
+        return false;
+    }
+
+    private void retry(Node a) {
+        Decomposition old = a.decomposition;
+        for (Node c : old.children()) markRetried(c);
+        a.history.add(old);
+        a.decomposition = null;
+        a.complete = false;
+        a.success = null;
+        for (Slot out : a.task().outputs()) runtime.remove(a.self(), out.name());
+        for (Node up = a.parent(); up != null; up = up.parent()) {
+            if (Boolean.FALSE.equals(up.success)) {
+                up.success = null;
+                up.complete = false;
+            }
+        }
+        events.emit(new EngineEvents.Retried(a.path(), a.taskId(), old.recipe().id()));
+    }
+
+    private static void markRetried(Node n) {
+        n.retried = true;
+        for (Node c : n.children()) markRetried(c);
+    }
+
+    /** Marks the goal and the ancestors of a node that broke down as failed: repair is off or found nothing. */
+    public void giveUp(Breakdown b) {
+        Node n = b.node();
+        if (n.success == null) n.success = Boolean.FALSE;
+        for (Node a = n.parent(); a != null && a != agenda; a = a.parent()) {
+            if (a.success == null) {
+                a.success = Boolean.FALSE;
+                finished(a, "a step broke down and was not repaired");
+            }
+        }
+    }
+
+    private void finished(Node n, String reason) {
+        events.emit(new EngineEvents.Finished(n.path(), n.taskId(), n.status().label(), reason));
+    }
+
+    // ---------------------------------------------------------------- the host drives
+
+    /**
+     * Someone else (a user in a dialogue) did a task: the first live node of that task, in depth-first
+     * order, occurs with the given slot values (JS values); its postcondition is judged as for any occurrence.
+     * Returns the node, or null if no live node of that task is waiting.
+     */
+    public Node done(String taskId, Map<String, Object> slots) {
+        Node n = findOpen(goal, taskId);
+        if (n == null) return null;
+        for (Map.Entry<String, Object> e : slots.entrySet()) runtime.put(n.self(), e.getKey(), e.getValue());
+        n.occurred = true;
+        events.emit(new EngineEvents.DoneByOther(n.path(), n.taskId()));
+        Object success = runtime.get(n.self(), "success");
+        if (!runtime.isUndefined(success) && runtime.toJava(success) instanceof Boolean b) n.success = b;
+        Condition post = n.task().postcondition();
+        Truth value = conditions.evaluate(n, post, null);
+        if (value == Truth.FALSE) n.success = Boolean.FALSE;
+        else if (value == Truth.TRUE && n.success == null && post.sufficient()) n.success = Boolean.TRUE;
+        if (n.parent() != null) bindings.propagate(n.parent());
+        finished(n, null);
+        if (Boolean.FALSE.equals(n.success)) afterFailure(n, BreakdownKind.POSTCONDITION);
+        else hooks.after(n);
+        return n;
+    }
+
+    private Node findOpen(Node n, String taskId) {
+        if (n.isFinished() || n.isBlocked()) return null;
+        if (n.taskId().equals(taskId) && n.decomposition == null && !n.occurred) return n;
+        for (Node c : n.children()) {
+            Node found = findOpen(c, taskId);
+            if (found != null) return found;
+        }
+        return null;
+    }
+
+    // ---------------------------------------------------------------- for TreeSurgery
+
+    Node newNode(TaskClass task, Node parent, String stepName, Step step, boolean optional) {
+        return new Node(serials++, task, parent, stepName, step, runtime.newObject(), optional);
+    }
+
+    void emit(org.reknit.trace.TraceEvent e) {
+        events.emit(e);
+    }
+
+    void propagateBindings(Node parent) {
+        bindings.propagate(parent);
+    }
+}

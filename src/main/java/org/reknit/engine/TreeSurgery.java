@@ -1,0 +1,106 @@
+package org.reknit.engine;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+
+import org.reknit.model.Condition;
+import org.reknit.model.Recipe;
+
+/**
+ * The only way to change the live tree from outside the engine, between steps: splice a plan before a
+ * node or in place of what is left of it, supersede steps a plan makes unnecessary, expand a node with a
+ * chosen recipe. Spliced nodes are marked with the repair that made them.
+ */
+public final class TreeSurgery {
+    private final Engine engine;
+
+    TreeSurgery(Engine engine) {
+        this.engine = engine;
+    }
+
+    /** The plan runs next, then {@code target}, whose precondition will be checked again. */
+    public List<Node> insertBefore(Node target, List<PlannedStep> plan, int repairNumber, int depth) {
+        Node parent = target.parent();
+        Decomposition d = parent.decomposition;
+        int at = d.children().indexOf(target);
+        if (at < 0) throw new IllegalArgumentException(target.path() + " is not a child of " + parent.path());
+        List<Node> made = make(parent, plan, repairNumber, depth);
+        made.get(0).predecessors.addAll(target.predecessors);
+        for (int i = 0; i < made.size(); i++) d.insert(at + i, made.get(i));
+        target.predecessors.add(made.get(made.size() - 1));
+        target.forget(Condition.Kind.PRECONDITION);
+        return made;
+    }
+
+    /**
+     * The plan replaces what is left of {@code target}: its unfinished steps are superseded, the plan becomes
+     * its remaining steps, and {@code target} is then judged by its own postcondition.
+     */
+    public List<Node> replaceRest(Node target, List<PlannedStep> plan, int repairNumber, int depth) {
+        if (target.decomposition == null) {
+            target.decomposition = new Decomposition(null);
+        } else {
+            for (Node c : target.decomposition.children()) {
+                if (!c.isFinished()) supersede(c, repairNumber);
+            }
+        }
+        if (target.occurred) {
+            // It ran and failed; it now resumes with the plan as its steps.
+            target.occurred = false;
+            target.resumedByRepair = true;
+        }
+        target.success = null;
+        target.complete = false;
+        target.forget(Condition.Kind.POSTCONDITION);
+        List<Node> made = make(target, plan, repairNumber, depth);
+        for (Node n : made) target.decomposition.add(n);
+        return made;
+    }
+
+    /** Before {@code target} chooses a recipe again: forget that its recipes were all inapplicable. */
+    public void reconsiderRecipes(Node target) {
+        target.inapplicable = false;
+        target.forgetApplicability();
+    }
+
+    public void supersede(Node n, int repairNumber) {
+        if (n.superseded || n.isFinished()) return;
+        n.superseded = true;
+        engine.emit(new EngineEvents.Superseded(n.path(), n.taskId(), repairNumber));
+    }
+
+    /** Decomposes a node that has not been expanded yet with the given recipe (a candidate lay inside it). */
+    public void expand(Node n, Recipe recipe) {
+        if (n.decomposition != null) throw new IllegalStateException(n.path() + " is already decomposed");
+        engine.applyRecipe(n, recipe);
+    }
+
+    /** Clears a failure verdict left on a node (and its failed ancestors) so a repair can resume it. */
+    public void clearFailure(Node n) {
+        for (Node a = n; a != null; a = a.parent()) {
+            if (Boolean.FALSE.equals(a.success)) {
+                a.success = null;
+                a.complete = false;
+            }
+        }
+    }
+
+    private List<Node> make(Node parent, List<PlannedStep> plan, int repairNumber, int depth) {
+        if (plan.isEmpty()) throw new IllegalArgumentException("an empty plan has nothing to splice");
+        List<Node> made = new ArrayList<>();
+        for (int i = 0; i < plan.size(); i++) {
+            PlannedStep p = plan.get(i);
+            String name = "r" + repairNumber + "." + (i + 1) + ":" + p.label();
+            Node n = engine.newNode(p.task(), parent, name, null, false);
+            n.repairNumber = repairNumber;
+            n.repairDepth = depth;
+            for (Map.Entry<String, Object> e : p.inputs().entrySet()) {
+                engine.runtime().put(n.self(), e.getKey(), e.getValue());
+            }
+            if (i > 0) n.predecessors.add(made.get(i - 1));
+            made.add(n);
+        }
+        return made;
+    }
+}
