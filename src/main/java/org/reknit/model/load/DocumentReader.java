@@ -164,8 +164,14 @@ final class DocumentReader {
                     outputs.add(new Slot(orEmpty(in.attr("name")), in.attr("type"), false, null, in.here()));
                     in.skipElement();
                 }
-                case "precondition" -> pre = condition(Condition.Kind.PRECONDITION);
-                case "postcondition" -> post = condition(Condition.Kind.POSTCONDITION);
+                case "precondition" -> {
+                    if (pre != null && extension()) diagnostics.error(in.here(), "task '" + ref.id() + "' has a second <precondition>");
+                    pre = condition(Condition.Kind.PRECONDITION);
+                }
+                case "postcondition" -> {
+                    if (post != null && extension()) diagnostics.error(in.here(), "task '" + ref.id() + "' has a second <postcondition>");
+                    post = condition(Condition.Kind.POSTCONDITION);
+                }
                 case "subtasks" -> recipes.add(recipe(ref));
                 case "script" -> scripts.add(script(false));
                 case "binding" -> {
@@ -176,6 +182,11 @@ final class DocumentReader {
             }
         }
         return new TaskClass(ref, inputs, outputs, pre, post, recipes, scripts, bindings, metadata, at);
+    }
+
+    /** The extension schema takes task children in any order, so some counts are checked here. */
+    private boolean extension() {
+        return Namespaces.CEA_2018_EXT.equals(ns);
     }
 
     private Condition condition(Condition.Kind kind) throws FatalModelProblem {
