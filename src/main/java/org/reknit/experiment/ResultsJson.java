@@ -1,0 +1,103 @@
+package org.reknit.experiment;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.UncheckedIOException;
+
+/** All results as one JSON document: the configuration, the aggregates and every trial. NaN is null. */
+public final class ResultsJson {
+    private static final ObjectMapper MAPPER = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+
+    private ResultsJson() { }
+
+    public static String write(ExperimentResults results) {
+        ObjectNode root = MAPPER.createObjectNode();
+        ExperimentConfig c = results.config();
+        ObjectNode config = root.putObject("config");
+        ArrayNode shapes = config.putArray("shapes");
+        c.shapes().forEach(s -> shapes.add(s.toString()));
+        ArrayNode levels = config.putArray("levels");
+        c.levels().forEach(levels::add);
+        config.put("trials", c.trials());
+        config.put("seed", c.masterSeed());
+        config.put("threads", c.threads());
+        ObjectNode bounds = config.putObject("bounds");
+        bounds.put("maxPlanLength", c.bounds().maxPlanLength());
+        bounds.put("maxStates", c.bounds().maxStates());
+        bounds.put("plannerTimeoutMillis", c.bounds().plannerTimeoutMillis());
+        bounds.put("maxRepairs", c.bounds().maxRepairs());
+        number(root, "wallSeconds", results.wallSeconds());
+        ArrayNode aggregates = root.putArray("aggregates");
+        for (Aggregate a : results.aggregates()) aggregate(aggregates.addObject(), a);
+        ArrayNode trials = root.putArray("trials");
+        for (TrialRecord r : results.records()) trial(trials.addObject(), r);
+        try {
+            return MAPPER.writeValueAsString(root) + "\n";
+        } catch (JsonProcessingException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    private static void aggregate(ObjectNode n, Aggregate a) {
+        n.put("shape", a.shape().toString());
+        n.put("level", a.level());
+        n.put("trials", a.trials());
+        n.put("errors", a.errors());
+        n.put("breakdowns", a.breakdowns());
+        n.put("repaired", a.repaired());
+        number(n, "repairShare", a.repairShare());
+        n.put("goalSucceeded", a.goalSucceeded());
+        number(n, "goalSuccessShare", a.goalSuccessShare());
+        n.put("candidates", a.candidates());
+        n.put("candidatesSolved", a.candidatesSolved());
+        number(n, "candidateSolveShare", a.candidateSolveShare());
+        number(n, "meanCandidates", a.meanCandidates());
+        number(n, "meanDistance", a.meanDistance());
+        number(n, "meanPlanLength", a.meanPlanLength());
+        number(n, "meanSuperseded", a.meanSuperseded());
+        number(n, "repairMillisMedian", a.repairMillisMedian());
+        number(n, "repairMillisP95", a.repairMillisP95());
+        ObjectNode observed = n.putObject("observedKinds");
+        ObjectNode intended = n.putObject("intendedKinds");
+        for (TrialBreakdown k : TrialBreakdown.values()) {
+            observed.put(k.label(), a.observed(k));
+            if (k != TrialBreakdown.NONE) intended.put(k.label(), a.intended(k));
+        }
+        n.put("asIntended", a.asIntended());
+        number(n, "meanWallMillis", a.meanWallMillis());
+    }
+
+    private static void trial(ObjectNode n, TrialRecord r) {
+        TrialOutcome o = r.outcome();
+        n.put("shape", r.shape().toString());
+        n.put("level", r.level());
+        n.put("trial", r.trialIndex());
+        n.put("seed", r.seed());
+        n.put("intendedKind", r.intendedKind().label());
+        n.put("intendedTask", r.intendedTask());
+        n.put("event", r.eventAnchor());
+        n.put("tasks", r.taskCount());
+        n.put("operators", r.operatorCount());
+        if (o.ran()) n.put("observedKind", o.breakdown().label());
+        else n.putNull("observedKind");
+        n.put("repaired", o.repaired());
+        n.put("goalSucceeded", o.goalSucceeded());
+        n.put("candidates", o.candidates());
+        n.put("candidatesSolved", o.candidatesSolved());
+        if (o.goalDistance() == null) n.putNull("goalDistance");
+        else n.put("goalDistance", o.goalDistance());
+        n.put("planLength", o.planLength());
+        n.put("supersededSteps", o.supersededSteps());
+        number(n, "repairMillis", o.repairMillis());
+        number(n, "wallMillis", r.wallMillis());
+        n.put("error", o.error());
+    }
+
+    private static void number(ObjectNode n, String key, double value) {
+        if (Double.isNaN(value) || Double.isInfinite(value)) n.putNull(key);
+        else n.put(key, value);
+    }
+}

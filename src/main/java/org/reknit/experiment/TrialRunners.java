@@ -1,0 +1,15 @@
+package org.reknit.experiment;
+
+import java.util.function.Supplier;
+
+/** Where the command line gets its runners. */
+public final class TrialRunners {
+    private TrialRunners() { }
+
+    /** Runners on the real pipeline, one per thread. */
+    public static Supplier<TrialRunner> pipeline() {
+        return () -> {
+            throw new UnsupportedOperationException("repair layer not wired yet");
+        };
+    }
+}
