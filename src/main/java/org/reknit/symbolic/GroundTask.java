@@ -1,0 +1,253 @@
+package org.reknit.symbolic;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.BitSet;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
+import org.reknit.model.Atom;
+import org.reknit.model.Literal;
+import org.reknit.model.Term;
+
+/**
+ * The relevant operators grounded over the objects of their parameters' types, kept only when their
+ * fluent preconditions are reachable in the delete relaxation (the same pass that proves many goals
+ * unreachable without searching). Fluents get dense ids, so a state is a {@link BitSet}.
+ */
+final class GroundTask {
+    /** Grounding beyond this is a modelling error for an embedded repair planner, not a search problem. */
+    static final int MAX_GROUND_ACTIONS = 500_000;
+
+    private final List<GroundAtom> atoms;
+    private final Map<String, Integer> idByKey;
+    private final Map<String, int[]> idsByIndicator;
+    private final BitSet initial;
+    private final List<GroundOperator> operators;
+    private final Set<GroundAtom> reachable;
+    private final Set<GroundAtom> deletable;
+
+    private GroundTask(List<GroundAtom> atoms, BitSet initial, List<GroundOperator> operators,
+                       Set<GroundAtom> reachable, Set<GroundAtom> deletable) {
+        this.atoms = atoms;
+        this.initial = initial;
+        this.operators = operators;
+        this.reachable = reachable;
+        this.deletable = deletable;
+        this.idByKey = new HashMap<>();
+        Map<String, List<Integer>> byIndicator = new LinkedHashMap<>();
+        for (int i = 0; i < atoms.size(); i++) {
+            idByKey.put(atoms.get(i).toString(), i);
+            byIndicator.computeIfAbsent(atoms.get(i).indicator(), k -> new ArrayList<>()).add(i);
+        }
+        this.idsByIndicator = new HashMap<>();
+        byIndicator.forEach((k, v) -> idsByIndicator.put(k, v.stream().mapToInt(Integer::intValue).toArray()));
+    }
+
+    List<GroundAtom> atoms() {
+        return atoms;
+    }
+
+    GroundAtom atom(int id) {
+        return atoms.get(id);
+    }
+
+    /** The id of a fluent, or -1 when it can never be true. */
+    int id(String key) {
+        Integer id = idByKey.get(key);
+        return id == null ? -1 : id;
+    }
+
+    int[] idsOf(String indicator) {
+        return idsByIndicator.getOrDefault(indicator, new int[0]);
+    }
+
+    BitSet initial() {
+        return initial;
+    }
+
+    List<GroundOperator> operators() {
+        return operators;
+    }
+
+    static GroundTask build(PlanningProblem problem, Vocabulary vocabulary, RelevanceFilter.Relevant relevant) {
+        Set<String> keep = relevant.predicates();
+        List<Candidate> candidates = new ArrayList<>();
+        for (OperatorSchema op : relevant.operators()) ground(op, problem, vocabulary, keep, candidates);
+
+        Set<GroundAtom> start = new TreeSet<>();
+        for (GroundAtom a : problem.initial()) if (keep.contains(a.indicator())) start.add(a);
+        Set<GroundAtom> reached = new TreeSet<>(start);
+        boolean[] enabled = relax(candidates, reached);
+
+        List<GroundAtom> atoms = new ArrayList<>(reached);
+        Map<GroundAtom, Integer> ids = new HashMap<>();
+        for (int i = 0; i < atoms.size(); i++) ids.put(atoms.get(i), i);
+        BitSet initial = new BitSet(atoms.size());
+        for (GroundAtom a : start) initial.set(ids.get(a));
+
+        List<GroundOperator> operators = new ArrayList<>();
+        Set<GroundAtom> deletable = new TreeSet<>();
+        for (int i = 0; i < candidates.size(); i++) {
+            if (!enabled[i]) continue;
+            Candidate c = candidates.get(i);
+            operators.add(new GroundOperator(c.action, idsOf(c.pos, ids), idsOf(c.neg, ids), c.prologPre,
+                    idsOf(c.add, ids), idsOf(c.del, ids)));
+            deletable.addAll(c.del);
+        }
+        return new GroundTask(List.copyOf(atoms), initial, List.copyOf(operators), reached, deletable);
+    }
+
+    /**
+     * Why the goal cannot be reached even with deletes ignored, or null when it might be. Only fluent
+     * literals are judged; derived predicates and builtins are assumed reachable.
+     */
+    String unreachableGoal(PlanningProblem problem, Vocabulary vocabulary) {
+        for (Literal l : problem.goal()) {
+            if (!vocabulary.isFluent(l.atom().indicator())) continue;
+            if (l.positive()) {
+                if (reachable.stream().noneMatch(a -> matches(l.atom(), a))) {
+                    return "goal " + l + " is unreachable even ignoring delete effects";
+                }
+            } else if (isGround(l.atom())) {
+                GroundAtom a = groundGoalAtom(l.atom());
+                if (keepsHolding(a, problem)) {
+                    return "goal " + l + " cannot hold: " + a + " is true and no applicable operator deletes it";
+                }
+            }
+        }
+        return null;
+    }
+
+    private boolean keepsHolding(GroundAtom a, PlanningProblem problem) {
+        return problem.initial().contains(a) && reachable.contains(a) && !deletable.contains(a);
+    }
+
+    private static boolean isGround(Atom a) {
+        return a.args().stream().allMatch(t -> t instanceof Term.Constant);
+    }
+
+    private static GroundAtom groundGoalAtom(Atom a) {
+        return new GroundAtom(a.predicate(), a.args().stream().map(t -> ((Term.Constant) t).name()).toList());
+    }
+
+    /** Whether {@code ground} is an instance of goal atom {@code pattern} (variables bound consistently). */
+    static boolean matches(Atom pattern, GroundAtom ground) {
+        if (!pattern.predicate().equals(ground.predicate()) || pattern.arity() != ground.args().size()) return false;
+        Map<String, String> binding = new HashMap<>();
+        for (int i = 0; i < pattern.arity(); i++) {
+            Term t = pattern.args().get(i);
+            String value = ground.args().get(i);
+            if (t instanceof Term.Constant c) {
+                if (!c.name().equals(value)) return false;
+            } else if (t instanceof Term.Variable v) {
+                String old = binding.putIfAbsent(v.name(), value);
+                if (old != null && !old.equals(value)) return false;
+            } else {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private static int[] idsOf(List<GroundAtom> list, Map<GroundAtom, Integer> ids) {
+        return list.stream().map(ids::get).filter(java.util.Objects::nonNull).mapToInt(Integer::intValue)
+                .distinct().toArray();
+    }
+
+    /** The delete-relaxation fixpoint, counter based: marks the candidates whose fluent preconditions become reachable. */
+    private static boolean[] relax(List<Candidate> candidates, Set<GroundAtom> reached) {
+        boolean[] enabled = new boolean[candidates.size()];
+        int[] missing = new int[candidates.size()];
+        Map<GroundAtom, List<Integer>> waiting = new HashMap<>();
+        ArrayDeque<Integer> ready = new ArrayDeque<>();
+        for (int i = 0; i < candidates.size(); i++) {
+            List<GroundAtom> pos = candidates.get(i).pos.stream().distinct().toList();
+            for (GroundAtom a : pos) {
+                if (!reached.contains(a)) {
+                    missing[i]++;
+                    waiting.computeIfAbsent(a, k -> new ArrayList<>()).add(i);
+                }
+            }
+            if (missing[i] == 0) ready.add(i);
+        }
+        while (!ready.isEmpty()) {
+            int i = ready.poll();
+            enabled[i] = true;
+            for (GroundAtom a : candidates.get(i).add) {
+                if (reached.add(a)) {
+                    for (int j : waiting.getOrDefault(a, List.of())) {
+                        if (--missing[j] == 0) ready.add(j);
+                    }
+                }
+            }
+        }
+        return enabled;
+    }
+
+    private record Candidate(GroundAction action, List<GroundAtom> pos, List<GroundAtom> neg,
+                             List<GroundOperator.GroundLiteral> prologPre, List<GroundAtom> add, List<GroundAtom> del) { }
+
+    private static void ground(OperatorSchema op, PlanningProblem problem, Vocabulary vocabulary, Set<String> keep,
+                               List<Candidate> out) {
+        List<Parameter> params = op.parameters();
+        List<List<String>> domains = new ArrayList<>();
+        for (Parameter p : params) domains.add(problem.objectsOf(p.type()));
+        int[] index = new int[params.size()];
+        for (List<String> d : domains) if (d.isEmpty()) return;
+        Map<String, String> binding = new HashMap<>();
+        while (true) {
+            binding.clear();
+            List<String> args = new ArrayList<>();
+            for (int k = 0; k < params.size(); k++) {
+                String value = domains.get(k).get(index[k]);
+                binding.put(params.get(k).name(), value);
+                args.add(value);
+            }
+            out.add(candidate(op, args, binding, vocabulary, keep));
+            if (out.size() > MAX_GROUND_ACTIONS) {
+                throw new IllegalArgumentException("more than " + MAX_GROUND_ACTIONS
+                        + " ground actions; too many objects for the operators' parameters");
+            }
+            int k = params.size() - 1;
+            while (k >= 0 && ++index[k] == domains.get(k).size()) {
+                index[k] = 0;
+                k--;
+            }
+            if (k < 0) return;
+        }
+    }
+
+    private static Candidate candidate(OperatorSchema op, List<String> args, Map<String, String> binding,
+                                       Vocabulary vocabulary, Set<String> keep) {
+        List<GroundAtom> pos = new ArrayList<>();
+        List<GroundAtom> neg = new ArrayList<>();
+        List<GroundOperator.GroundLiteral> prolog = new ArrayList<>();
+        for (Literal l : op.precondition()) {
+            GroundAtom a = substitute(l.atom(), binding);
+            if (vocabulary.isFluent(a.indicator())) {
+                (l.positive() ? pos : neg).add(a);
+            } else {
+                prolog.add(new GroundOperator.GroundLiteral(l.positive(), a));
+            }
+        }
+        List<GroundAtom> add = new ArrayList<>();
+        for (Atom a : op.addEffects()) if (keep.contains(a.indicator())) add.add(substitute(a, binding));
+        List<GroundAtom> del = new ArrayList<>();
+        for (Atom a : op.deleteEffects()) if (keep.contains(a.indicator())) del.add(substitute(a, binding));
+        return new Candidate(new GroundAction(op.name(), args), pos, neg, prolog, add, del);
+    }
+
+    static GroundAtom substitute(Atom atom, Map<String, String> binding) {
+        List<String> args = new ArrayList<>(atom.arity());
+        for (Term t : atom.args()) {
+            if (t instanceof Term.Constant c) args.add(c.name());
+            else if (t instanceof Term.SlotRef r) args.add(binding.get(r.slot()));
+            else throw new IllegalArgumentException("not ground: " + atom);
+        }
+        return new GroundAtom(atom.predicate(), args);
+    }
+}

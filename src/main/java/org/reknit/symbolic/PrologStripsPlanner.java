@@ -1,0 +1,167 @@
+package org.reknit.symbolic;
+
+import alice.tuprolog.Int;
+import alice.tuprolog.InvalidLibraryException;
+import alice.tuprolog.InvalidTheoryException;
+import alice.tuprolog.Prolog;
+import alice.tuprolog.SolveInfo;
+import alice.tuprolog.Struct;
+import alice.tuprolog.Term;
+import alice.tuprolog.Theory;
+import alice.tuprolog.Var;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Set;
+import java.util.concurrent.Executors;
+import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.ScheduledFuture;
+import java.util.concurrent.TimeUnit;
+import org.reknit.symbolic.PlanResult.Status;
+
+/**
+ * Forward breadth-first STRIPS planner written in Prolog ({@code strips-bfs.pl}) on tuProlog, with its hot
+ * loops in {@link StripsSearchLibrary}. Returns a shortest plan, deterministically: operators in problem
+ * order, parameters in object order. Before searching it drops operators irrelevant to the goal, grounds
+ * the rest and answers NO_PLAN at once when the goal is unreachable under the delete relaxation. Every plan
+ * is checked by {@link PlanValidator} before it is returned.
+ *
+ * <p>An instance owns one warm tuProlog engine and is not for concurrent use: calls on one instance are
+ * serialised; use one instance per thread for parallel planning.
+ */
+public final class PrologStripsPlanner implements Planner {
+    static final String THEORY_RESOURCE = "strips-bfs.pl";
+
+    private static final ScheduledExecutorService WATCHDOG = Executors.newSingleThreadScheduledExecutor(r -> {
+        Thread t = new Thread(r, "reknit-planner-watchdog");
+        t.setDaemon(true);
+        return t;
+    });
+
+    private final Prolog engine;
+    private final StripsSearchLibrary library = new StripsSearchLibrary();
+    private List<String> installed = List.of();
+
+    public PrologStripsPlanner() {
+        engine = new Prolog();
+        engine.setWarning(false); // a failing library predicate is reported as "unknown"; Vocabulary checks names
+        try {
+            engine.loadLibrary(library);
+            engine.setTheory(new Theory(baseTheoryText()));
+        } catch (InvalidLibraryException | InvalidTheoryException e) {
+            throw new IllegalStateException("cannot load the planner theory " + THEORY_RESOURCE + ": " + e, e);
+        }
+    }
+
+    static String baseTheoryText() {
+        try (InputStream in = PrologStripsPlanner.class.getResourceAsStream(THEORY_RESOURCE)) {
+            if (in == null) throw new IllegalStateException("missing resource " + THEORY_RESOURCE);
+            return new String(in.readAllBytes(), StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new IllegalStateException("cannot read " + THEORY_RESOURCE, e);
+        }
+    }
+
+    /**
+     * @throws IllegalArgumentException when the problem is malformed (unknown predicate, bad rule, a derived
+     *         predicate in an effect, a parameter that is not declared, ...)
+     */
+    @Override
+    public synchronized PlanResult plan(PlanningProblem problem, PlannerBounds bounds) {
+        long start = System.nanoTime();
+        Vocabulary vocabulary = Vocabulary.check(problem);
+        RelevanceFilter.Relevant relevant = RelevanceFilter.filter(problem, vocabulary);
+        GroundTask task = GroundTask.build(problem, vocabulary, relevant);
+        String unreachable = task.unreachableGoal(problem, vocabulary);
+        if (unreachable != null) {
+            return new PlanResult(Status.NO_PLAN, List.of(), 0, micros(start), "relaxed reachability: " + unreachable);
+        }
+        install(ProblemTheory.of(problem, vocabulary, task));
+        long deadline = start + TimeUnit.MILLISECONDS.toNanos(bounds.timeoutMillis());
+        library.begin(task, bounds.maxStates(), deadline);
+        ScheduledFuture<?> watchdog = WATCHDOG.schedule(() -> {
+            library.stopForTime();
+            engine.solveHalt();
+        }, Math.max(0, deadline - System.nanoTime()), TimeUnit.NANOSECONDS);
+        try {
+            Var result = new Var("Result");
+            SolveInfo info = engine.solve(new Struct("plan_bfs", new Int(bounds.maxPlanLength()), result));
+            watchdog.cancel(false);
+            return interpret(info, result, problem, task, bounds, start);
+        } finally {
+            watchdog.cancel(false);
+            library.end();
+        }
+    }
+
+    private PlanResult interpret(SolveInfo info, Var result, PlanningProblem problem, GroundTask task,
+                                 PlannerBounds bounds, long start) {
+        int states = library.statesGenerated();
+        StripsSearchLibrary.Stop stop = library.stopReason();
+        if (!info.isSuccess()) {
+            if (stop == StripsSearchLibrary.Stop.TIME) {
+                return new PlanResult(Status.LIMIT_TIME, List.of(), states, micros(start), "timed out");
+            }
+            throw new IllegalStateException("the Prolog search failed unexpectedly (" + task.operators().size()
+                    + " ground actions)");
+        }
+        Term outcome;
+        try {
+            outcome = info.getTerm(result.getName());
+        } catch (alice.tuprolog.NoSolutionException | alice.tuprolog.UnknownVarException e) {
+            throw new IllegalStateException("search result missing", e);
+        }
+        Struct s = (Struct) outcome.getTerm();
+        switch (s.getName() + "/" + s.getArity()) {
+            case "found/1" -> {
+                int handle = ((alice.tuprolog.Number) s.getArg(0).getTerm()).intValue();
+                List<GroundAction> plan = library.planTo(handle);
+                PlanValidator.Validation check = PlanValidator.validate(problem, plan);
+                if (!check.ok()) {
+                    throw new IllegalStateException("planner produced an invalid plan " + plan + ": " + check.message());
+                }
+                return new PlanResult(Status.FOUND, plan, states, micros(start), "");
+            }
+            case "exhausted/0" -> {
+                return new PlanResult(Status.NO_PLAN, List.of(), states, micros(start),
+                        "search space exhausted (" + states + " states)");
+            }
+            case "length_limit/0" -> {
+                return new PlanResult(Status.LIMIT_LENGTH, List.of(), states, micros(start),
+                        "no plan of length <= " + bounds.maxPlanLength() + " and the space is not exhausted");
+            }
+            case "stopped/0" -> {
+                if (stop == StripsSearchLibrary.Stop.STATES) {
+                    return new PlanResult(Status.LIMIT_STATES, List.of(), states, micros(start),
+                            "state bound reached");
+                }
+                return new PlanResult(Status.LIMIT_TIME, List.of(), states, micros(start), "timed out");
+            }
+            case "error/1" -> throw new IllegalArgumentException("error while evaluating the problem's conditions or rules: "
+                    + s.getArg(0).getTerm());
+            default -> throw new IllegalStateException("unexpected search outcome " + outcome);
+        }
+    }
+
+    /** Replaces the previous problem's clauses with this problem's; the base theory stays loaded. */
+    private void install(ProblemTheory theory) {
+        for (String indicator : installed) {
+            int slash = indicator.lastIndexOf('/');
+            engine.getTheoryManager().abolish(new Struct("/", new Struct(indicator.substring(0, slash)),
+                    new Int(Integer.parseInt(indicator.substring(slash + 1)))));
+        }
+        for (Struct clause : theory.clauses()) engine.getTheoryManager().assertZ(clause, true, null, false);
+        installed = new ArrayList<>(theory.indicators());
+    }
+
+    private static long micros(long startNanos) {
+        return (System.nanoTime() - startNanos) / 1_000;
+    }
+
+    /** Indicators currently added for a problem (for tests that check cleanup). */
+    Set<String> installedPredicates() {
+        return Set.copyOf(installed);
+    }
+}

@@ -1,0 +1,81 @@
+package org.reknit.symbolic;
+
+import alice.tuprolog.Int;
+import alice.tuprolog.Struct;
+import alice.tuprolog.Term;
+import java.util.List;
+import java.util.regex.Pattern;
+
+/** Conversions between Reknit's symbols and tuProlog terms, built as objects rather than parsed text. */
+final class PrologTerms {
+    private static final Pattern INTEGER = Pattern.compile("-?\\d{1,9}");
+    private static final Pattern LONG = Pattern.compile("-?\\d+");
+    private static final Pattern REAL = Pattern.compile("-?\\d+\\.\\d+");
+
+    private PrologTerms() { }
+
+    /** An object name or number as a Prolog constant: {@code 3} becomes an integer, {@code door1} an atom. */
+    static Term constant(String symbol) {
+        if (INTEGER.matcher(symbol).matches()) return new Int(Integer.parseInt(symbol));
+        if (LONG.matcher(symbol).matches()) return new alice.tuprolog.Long(java.lang.Long.parseLong(symbol));
+        if (REAL.matcher(symbol).matches()) return new alice.tuprolog.Double(java.lang.Double.parseDouble(symbol));
+        return new Struct(symbol);
+    }
+
+    static boolean isNumber(String symbol) {
+        return LONG.matcher(symbol).matches() || REAL.matcher(symbol).matches();
+    }
+
+    static Struct atom(GroundAtom atom) {
+        return struct(atom.predicate(), atom.args().stream().map(PrologTerms::constant).toArray(Term[]::new));
+    }
+
+    static Struct struct(String name, Term... args) {
+        return args.length == 0 ? new Struct(name) : new Struct(name, args);
+    }
+
+    static Struct list(List<? extends Term> items) {
+        return new Struct(items.toArray(new Term[0]));
+    }
+
+    static Struct conjunction(List<Term> goals) {
+        if (goals.isEmpty()) return new Struct("true");
+        Term result = goals.get(goals.size() - 1);
+        for (int i = goals.size() - 2; i >= 0; i--) result = new Struct(",", goals.get(i), result);
+        return (Struct) result;
+    }
+
+    static Struct clause(Term head, Term body) {
+        return new Struct(":-", head, body);
+    }
+
+    /**
+     * The key of a ground atom term, spelled like {@link GroundAtom#toString()} so that Java and Prolog
+     * name the same fluent the same way; null if the term is not ground.
+     */
+    static String key(Term term) {
+        Term t = term.getTerm();
+        if (!(t instanceof Struct s)) return null;
+        if (s.getArity() == 0) return s.getName();
+        StringBuilder b = new StringBuilder(s.getName()).append('(');
+        for (int i = 0; i < s.getArity(); i++) {
+            if (i > 0) b.append(',');
+            String arg = constantText(s.getArg(i));
+            if (arg == null) return null;
+            b.append(arg);
+        }
+        return b.append(')').toString();
+    }
+
+    /** The text of a constant term, or null for variables and compound terms. */
+    static String constantText(Term term) {
+        Term t = term.getTerm();
+        if (t instanceof alice.tuprolog.Number n) return n.toString();
+        if (t instanceof Struct s && s.getArity() == 0) return s.getName();
+        return null;
+    }
+
+    static String indicator(Struct s) {
+        return s.getName() + "/" + s.getArity();
+    }
+}

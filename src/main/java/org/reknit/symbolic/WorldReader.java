@@ -1,0 +1,149 @@
+package org.reknit.symbolic;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.regex.Pattern;
+
+import org.reknit.model.Atom;
+import org.reknit.model.Term;
+import org.reknit.model.World;
+import org.reknit.script.CompiledScript;
+import org.reknit.script.ScriptFailure;
+import org.reknit.script.ScriptMode;
+import org.reknit.script.ScriptRuntime;
+import org.reknit.script.Truth;
+
+/**
+ * Reads the symbolic state off the JavaScript world (the contract, section 3): objects are evaluated in
+ * the global scope, and each fluent's probe is run for every combination of objects of its typed
+ * variables. Probes and object expressions are compiled once per reader; a reader is read again at
+ * each breakdown, since the world changes.
+ */
+public final class WorldReader {
+    private static final Pattern PLAIN_ATOM = Pattern.compile("[a-z][A-Za-z0-9_]*");
+    private static final Pattern NUMBER = Pattern.compile("-?\\d+(\\.\\d+)?");
+
+    private final World world;
+    private final ScriptRuntime runtime;
+    private final Map<String, CompiledScript> compiled = new LinkedHashMap<>();
+
+    public WorldReader(World world, ScriptRuntime runtime) {
+        this.world = world;
+        this.runtime = runtime;
+    }
+
+    public World world() { return world; }
+
+    public WorldSnapshot read() {
+        long start = System.nanoTime();
+        List<String> problems = new ArrayList<>();
+        Map<String, List<String>> byType = new LinkedHashMap<>();
+        Map<String, Object> values = new LinkedHashMap<>();
+        for (World.ObjectDecl o : world.objects()) {
+            Object v = eval(o.valueExpression(), List.of(), new Object[0], o.location() + ": object " + o.name(), problems);
+            if (v == null) continue;
+            values.put(o.name(), v);
+            byType.computeIfAbsent(o.type(), k -> new ArrayList<>()).add(o.name());
+        }
+        for (World.ObjectGroup g : world.objectGroups()) {
+            Object container = eval(g.fromExpression(), List.of(), new Object[0], g.location() + ": objects of " + g.type(), problems);
+            if (container == null || runtime.isUndefined(container) || runtime.isNull(container)) continue;
+            for (String key : runtime.keys(container)) {
+                if (!PLAIN_ATOM.matcher(key).matches()) {
+                    problems.add(g.location() + ": object key '" + key + "' is not a symbol (it must start with a lower-case letter)");
+                    continue;
+                }
+                values.put(key, runtime.get(container, key));
+                byType.computeIfAbsent(g.type(), k -> new ArrayList<>()).add(key);
+            }
+        }
+        List<GroundAtom> atoms = new ArrayList<>();
+        for (World.Fluent f : world.fluents()) probe(f, byType, values, atoms, problems);
+        SymbolicState state = SymbolicState.of(atoms);
+        WorldSnapshot.SymbolLookup lookup = v -> symbolOf(v, values);
+        return new WorldSnapshot(state, byType, values, problems, (System.nanoTime() - start) / 1000, lookup);
+    }
+
+    private String symbolOf(Object jsValue, Map<String, Object> values) {
+        if (jsValue == null || runtime.isUndefined(jsValue) || runtime.isNull(jsValue)) return null;
+        for (Map.Entry<String, Object> e : values.entrySet()) {
+            if (runtime.identical(e.getValue(), jsValue)) return e.getKey();
+        }
+        Object j = runtime.toJava(jsValue);
+        if (j instanceof String s && PLAIN_ATOM.matcher(s).matches()) return s;
+        if (j instanceof Number n) {
+            double d = n.doubleValue();
+            return d == Math.rint(d) && !Double.isInfinite(d) ? Long.toString((long) d) : Double.toString(d);
+        }
+        if (j instanceof Boolean b) return b.toString();
+        return null;
+    }
+
+    private void probe(World.Fluent f, Map<String, List<String>> byType, Map<String, Object> values,
+                       List<GroundAtom> atoms, List<String> problems) {
+        Atom pattern = f.pattern();
+        List<String> variables = new ArrayList<>();
+        List<List<String>> domains = new ArrayList<>();
+        for (Term t : pattern.args()) {
+            if (t instanceof Term.Variable v) {
+                variables.add(v.name());
+                domains.add(byType.getOrDefault(v.type(), List.of()));
+            }
+        }
+        String origin = f.location() + ": probe of " + pattern;
+        CompiledScript script;
+        try {
+            script = compiled.computeIfAbsent("probe:" + variables + ":" + f.probe(),
+                    k -> runtime.compile(f.probe().strip(), ScriptMode.EXPRESSION, variables, origin));
+        } catch (ScriptFailure e) {
+            problems.add(e.describe());
+            return;
+        }
+        int[] index = new int[domains.size()];
+        for (List<String> d : domains) if (d.isEmpty()) return;
+        Object[] args = new Object[variables.size()];
+        while (true) {
+            for (int i = 0; i < index.length; i++) args[i] = values.get(domains.get(i).get(index[i]));
+            try {
+                if (runtime.condition(script, args) == Truth.TRUE) atoms.add(ground(pattern, domains, index));
+            } catch (ScriptFailure e) {
+                problems.add(e.describe());
+                return;
+            }
+            int i = index.length - 1;
+            while (i >= 0 && ++index[i] == domains.get(i).size()) index[i--] = 0;
+            if (i < 0) return;
+        }
+    }
+
+    private static GroundAtom ground(Atom pattern, List<List<String>> domains, int[] index) {
+        List<String> args = new ArrayList<>();
+        int v = 0;
+        for (Term t : pattern.args()) {
+            if (t instanceof Term.Variable) {
+                args.add(domains.get(v).get(index[v]));
+                v++;
+            } else {
+                args.add(t.toString());
+            }
+        }
+        return new GroundAtom(pattern.predicate(), args);
+    }
+
+    private Object eval(String expression, List<String> params, Object[] args, String origin, List<String> problems) {
+        try {
+            CompiledScript s = compiled.computeIfAbsent("expr:" + expression,
+                    k -> runtime.compile(expression.strip(), ScriptMode.EXPRESSION, params, origin));
+            return runtime.call(s, args);
+        } catch (ScriptFailure e) {
+            problems.add(e.describe());
+            return null;
+        }
+    }
+
+    static boolean isNumber(String s) {
+        return NUMBER.matcher(s).matches();
+    }
+}
