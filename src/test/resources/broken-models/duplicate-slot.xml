@@ -1,0 +1,6 @@
+<taskModel about="urn:broken:test" xmlns="http://ce.org/cea-2018">
+  <task id="A">
+    <input name="x" type="number"/>
+    <output name="x" type="number"/>
+  </task>
+</taskModel>

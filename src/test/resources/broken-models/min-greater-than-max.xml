@@ -1,0 +1,8 @@
+<taskModel about="urn:broken:test" xmlns="http://ce.org/cea-2018">
+  <task id="A">
+    <subtasks id="a1">
+      <step name="b" task="B" minOccurs="3" maxOccurs="2"/>
+    </subtasks>
+  </task>
+  <task id="B"/>
+</taskModel>

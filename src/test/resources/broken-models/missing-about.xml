@@ -1,0 +1,3 @@
+<taskModel xmlns="http://ce.org/cea-2018">
+  <task id="A"/>
+</taskModel>

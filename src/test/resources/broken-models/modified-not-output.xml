@@ -1,0 +1,5 @@
+<taskModel about="urn:broken:test" xmlns="http://ce.org/cea-2018">
+  <task id="A">
+    <input name="x" type="Thing" modified="y"/>
+  </task>
+</taskModel>

@@ -1,0 +1,3 @@
+<taskModel about="urn:broken:test" xmlns="http://example.org/tasks">
+  <task id="A"/>
+</taskModel>
