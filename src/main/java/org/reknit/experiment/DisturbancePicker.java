@@ -14,9 +14,9 @@ import java.util.Set;
  *   <li>precondition: {@code before} a primitive, falsify a fact of its precondition;</li>
  *   <li>applicability: {@code before} an abstract task, falsify the facts of the recipe it would take
  *       (its other recipes are blocked already);</li>
- *   <li>postcondition: {@code atStep} of a primitive, i.e. after its precondition was found true,
- *       falsify a fact of that precondition; its grounding script only works while the precondition
- *       holds, so it runs without effect and its postcondition is false.</li>
+ *   <li>postcondition: {@code atStep} of a primitive (just before it executes), falsify its hidden
+ *       requirement: the procedural precondition still holds, the grounding script does nothing, and
+ *       the postcondition is false.</li>
  * </ul>
  */
 final class DisturbancePicker {
@@ -36,13 +36,21 @@ final class DisturbancePicker {
         int chainLinks = chainLinks();
         List<SyntheticTask> withPrecondition = tree.primitivesInOrder.stream()
                 .filter(SyntheticTask::hasPrecondition).toList();
-        if (kind != TrialBreakdown.APPLICABILITY && withPrecondition.isEmpty()) kind = TrialBreakdown.APPLICABILITY;
+        List<SyntheticTask> withHidden = tree.primitivesInOrder.stream()
+                .filter(t -> t.hiddenRequirement >= 0).toList();
+        if (kind == TrialBreakdown.POSTCONDITION && withHidden.isEmpty()) kind = TrialBreakdown.PRECONDITION;
+        if (kind == TrialBreakdown.PRECONDITION && withPrecondition.isEmpty()) kind = TrialBreakdown.APPLICABILITY;
         if (kind == TrialBreakdown.APPLICABILITY) return applicability(chainLinks);
-        SyntheticTask target = withPrecondition.get(random.nextInt(withPrecondition.size()));
-        List<String> falsified = facts(withChain(Set.of(preferProduced(target.precondition)), chainLinks));
         if (kind == TrialBreakdown.PRECONDITION) {
+            SyntheticTask target = withPrecondition.get(random.nextInt(withPrecondition.size()));
+            List<String> falsified = facts(withChain(Set.of(preferProduced(target.precondition)), chainLinks, Set.of()));
             return new Disturbance(kind, target.id, target.id, null, falsified);
         }
+        SyntheticTask target = withHidden.get(random.nextInt(withHidden.size()));
+        // The procedural precondition must stay true, or the engine reports a precondition breakdown.
+        Set<Integer> keep = new java.util.HashSet<>();
+        for (int f : target.precondition) keep.add(f);
+        List<String> falsified = facts(withChain(Set.of(target.hiddenRequirement), chainLinks, keep));
         return new Disturbance(kind, target.id, null, target.order + 1, falsified);
     }
 
@@ -54,7 +62,7 @@ final class DisturbancePicker {
         Set<Integer> start = new LinkedHashSet<>();
         for (int f : target.applicability.get(target.chosenRecipe)) start.add(f);
         return new Disturbance(TrialBreakdown.APPLICABILITY, target.id, target.id, null,
-                facts(withChain(start, chainLinks)));
+                facts(withChain(start, chainLinks, Set.of())));
     }
 
     /** 0 links half of the time, 1 in 30 %, 2 in 20 %. */
@@ -71,7 +79,7 @@ final class DisturbancePicker {
         return produced.get(random.nextInt(produced.size()));
     }
 
-    private Set<Integer> withChain(Set<Integer> start, int links) {
+    private Set<Integer> withChain(Set<Integer> start, int links, Set<Integer> keep) {
         Set<Integer> all = new LinkedHashSet<>(start);
         List<Integer> frontier = new ArrayList<>(start);
         for (int link = 0; link < links; link++) {
@@ -80,7 +88,9 @@ final class DisturbancePicker {
                 SyntheticTask producer = tree.producer(fact);
                 if (producer == null) continue;
                 List<Integer> support = new ArrayList<>();
-                for (int f : producer.precondition) if (tree.producer(f) != null) support.add(f);
+                for (int f : producer.scriptRequirements()) {
+                    if (tree.producer(f) != null && !keep.contains(f)) support.add(f);
+                }
                 if (support.isEmpty()) continue;
                 int chosen = support.get(random.nextInt(support.size()));
                 if (all.add(chosen)) next.add(chosen);

@@ -6,7 +6,7 @@ import java.util.stream.Collectors;
 /**
  * Writes a generated tree as a CEA-2018 document with the symbolic layer: one nullary fluent per fact,
  * procedural conditions over the JS object {@code world}, and an {@code s:strips} twin where the tree
- * kept one. The output is compact (one element per line) because the largest shapes have tens of
+ * kept one (for a primitive's precondition the twin also names the hidden requirement). The output is compact (one element per line) because the largest shapes have tens of
  * thousands of tasks and the loader bounds file size.
  */
 final class ModelXmlWriter {
@@ -51,7 +51,8 @@ final class ModelXmlWriter {
                 out.append("<step name=\"s").append(s).append("\" task=\"").append(task.children.get(s).id)
                         .append("\"/>\n");
             }
-            condition("applicable", task.applicability.get(r), task.applicabilityTwin.get(r));
+            int[] facts = task.applicability.get(r);
+            condition("applicable", facts, facts, task.applicabilityTwin.get(r));
             out.append("</subtasks>\n");
         }
         out.append("</task>\n");
@@ -59,19 +60,21 @@ final class ModelXmlWriter {
 
     private void primitive(SyntheticTask task) {
         out.append("<task id=\"").append(task.id).append("\">\n");
-        if (task.hasPrecondition()) condition("precondition", task.precondition, task.preconditionTwin);
+        if (task.hasPrecondition()) {
+            condition("precondition", task.precondition, task.scriptRequirements(), task.preconditionTwin);
+        }
         int[] effect = {task.effect};
-        condition("postcondition", effect, task.postconditionTwin);
+        condition("postcondition", effect, effect, task.postconditionTwin);
         String set = "world." + SyntheticTree.fact(task.effect) + " = true;";
-        String script = task.hasPrecondition() ? "if (" + js(task.precondition) + ") " + set : set;
+        String script = task.hasPrecondition() ? "if (" + js(task.scriptRequirements()) + ") " + set : set;
         out.append("<script>").append(escape(script)).append("</script>\n");
         out.append("</task>\n");
     }
 
-    private void condition(String element, int[] facts, boolean twin) {
+    private void condition(String element, int[] procedural, int[] symbolic, boolean twin) {
         out.append('<').append(element);
-        if (twin) out.append(" s:strips=\"").append(strips(facts)).append('"');
-        out.append('>').append(escape(js(facts))).append("</").append(element).append(">\n");
+        if (twin) out.append(" s:strips=\"").append(strips(symbolic)).append('"');
+        out.append('>').append(escape(js(procedural))).append("</").append(element).append(">\n");
     }
 
     private void initScript() {

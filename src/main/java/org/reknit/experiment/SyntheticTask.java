@@ -23,6 +23,8 @@ final class SyntheticTask {
     int order = -1;
     int[] precondition = new int[0];
     int effect = -1;
+    /** A fact the grounding script needs that the procedural precondition does not test, or -1. */
+    int hiddenRequirement = -1;
     boolean preconditionTwin;
     boolean postconditionTwin;
 
@@ -36,5 +38,14 @@ final class SyntheticTask {
 
     boolean hasPrecondition() {
         return precondition.length > 0;
+    }
+
+    /** What the grounding script needs: the precondition plus the hidden requirement, sorted. */
+    int[] scriptRequirements() {
+        if (hiddenRequirement < 0) return precondition;
+        int[] all = java.util.Arrays.copyOf(precondition, precondition.length + 1);
+        all[precondition.length] = hiddenRequirement;
+        java.util.Arrays.sort(all);
+        return all;
     }
 }

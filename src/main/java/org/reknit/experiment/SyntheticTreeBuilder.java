@@ -9,6 +9,9 @@ import java.util.TreeSet;
  * Grows a tree of the given shape and wires its world so that the undisturbed run succeeds: conditions
  * read only facts that are already true when they are checked (facts only ever become true), and the
  * recipes that must not be taken are blocked by a fact that becomes true only after the task is done.
+ * Half of the primitives with a precondition get a hidden requirement: a fact their grounding script
+ * needs that the procedural precondition forgets to test, while the symbolic twin does test it (the
+ * symbolic model knows more than the procedure; this is what makes postcondition breakdowns repairable).
  * The symbolic level is applied last, by comparing one uniform draw per condition with the level; the
  * draws happen whatever the level, so the tree does not depend on it.
  */
@@ -16,6 +19,7 @@ final class SyntheticTreeBuilder {
     private static final double NO_PRECONDITION = 0.15;
     private static final double SECOND_FACT = 0.4;
     private static final double RECENT_FACT = 0.7;
+    private static final double HIDDEN_REQUIREMENT = 0.5;
 
     private final Shape shape;
     private final double level;
@@ -83,6 +87,9 @@ final class SyntheticTreeBuilder {
         int available = initialFacts + task.order;
         if (random.nextDouble() >= NO_PRECONDITION) {
             task.precondition = pick(available, random.nextDouble() < SECOND_FACT ? 2 : 1);
+            if (random.nextDouble() < HIDDEN_REQUIREMENT && available > task.precondition.length) {
+                task.hiddenRequirement = pickOutside(available, task.precondition);
+            }
         }
         task.preconditionTwin = keepsTwin();
         task.postconditionTwin = keepsTwin();
@@ -107,6 +114,13 @@ final class SyntheticTreeBuilder {
         int wanted = Math.min(count, available);
         while (chosen.size() < wanted) chosen.add(pickOne(available));
         return chosen.stream().mapToInt(Integer::intValue).toArray();
+    }
+
+    private int pickOutside(int available, int[] taken) {
+        while (true) {
+            int f = pickOne(available);
+            if (java.util.Arrays.stream(taken).noneMatch(t -> t == f)) return f;
+        }
     }
 
     private int pickOne(int available) {

@@ -80,8 +80,10 @@ final class WorldSimulator implements AutoCloseable {
             return null;
         }
         if (isFalse(first(task, "precondition"))) return breakdown(TrialBreakdown.PRECONDITION, id, false);
+        // Like the engine: an atStep event that fired makes it check the precondition once more.
+        if (fire("atStep", String.valueOf(executed.size() + 1))
+                && isFalse(first(task, "precondition"))) return breakdown(TrialBreakdown.PRECONDITION, id, false);
         executed.add(id);
-        fire("atStep", String.valueOf(executed.size()));
         for (Element s : children(task, "script")) js.eval("js", s.getTextContent());
         if (isFalse(first(task, "postcondition"))) return breakdown(TrialBreakdown.POSTCONDITION, id, anyRetry());
         return null;
@@ -101,10 +103,15 @@ final class WorldSimulator implements AutoCloseable {
         return false;
     }
 
-    private void fire(String key, String value) {
+    private boolean fire(String key, String value) {
+        boolean fired = false;
         for (JsonNode e : events) {
-            if (e.has(key) && e.get(key).asText().equals(value)) js.eval("js", e.get("script").asText());
+            if (e.has(key) && e.get(key).asText().equals(value)) {
+                js.eval("js", e.get("script").asText());
+                fired = true;
+            }
         }
+        return fired;
     }
 
     private boolean isFalse(Element condition) {
