@@ -103,7 +103,7 @@ public final class Engine {
         if (goal == null) throw new IllegalStateException("no goal: call start() first");
         if (goal.isFinished()) return new StepResult.Finished(goal.status().isDone());
         if (++steps > options.maxSteps()) return new StepResult.StepLimit(options.maxSteps());
-        Found found = visit(goal);
+        Found found = visitAgenda();
         if (found instanceof Found.Execute ex) return execute(ex.node());
         if (found instanceof Found.Progress p) return goal.isFinished()
                 ? new StepResult.Finished(goal.status().isDone()) : new StepResult.Progressed(p.what());
@@ -130,6 +130,15 @@ public final class Engine {
     }
 
     private static final Found NOTHING = new Found.Nothing();
+
+    /** The goal, and any repair steps spliced before it (for a plan to the goal's own precondition). */
+    private Found visitAgenda() {
+        for (Node c : agenda.decomposition.children()) {
+            if (c.isFinished() || c.isBlocked()) continue;
+            return visit(c);
+        }
+        return NOTHING;
+    }
 
     /** Depth first, left to right: the first thing to do at or below {@code n}, which is not finished. */
     private Found visit(Node n) {

@@ -42,7 +42,7 @@ public final class TreeSurgery {
             target.decomposition = new Decomposition(null);
         } else {
             for (Node c : target.decomposition.children()) {
-                if (!c.isFinished()) supersede(c, repairNumber);
+                if (!c.letsSuccessorsGo() && !c.retried) supersede(c, repairNumber);
             }
         }
         if (target.occurred) {
@@ -64,8 +64,9 @@ public final class TreeSurgery {
         target.forgetApplicability();
     }
 
+    /** Marks a step that a plan makes unnecessary; a failed step may be superseded, a done one not. */
     public void supersede(Node n, int repairNumber) {
-        if (n.superseded || n.isFinished()) return;
+        if (n.superseded || n.retried || n.status().isDone() || n.passed) return;
         n.superseded = true;
         engine.emit(new EngineEvents.Superseded(n.path(), n.taskId(), repairNumber));
     }

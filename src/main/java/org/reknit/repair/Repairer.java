@@ -1,0 +1,222 @@
+package org.reknit.repair;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+
+import org.reknit.engine.Breakdown;
+import org.reknit.engine.Engine;
+import org.reknit.engine.Node;
+import org.reknit.engine.PlannedStep;
+import org.reknit.model.Literal;
+import org.reknit.model.TaskClass;
+import org.reknit.model.TaskModel;
+import org.reknit.model.World;
+import org.reknit.script.ScriptRuntime;
+import org.reknit.symbolic.GroundAction;
+import org.reknit.symbolic.GroundAtom;
+import org.reknit.symbolic.OperatorSchema;
+import org.reknit.symbolic.PlanResult;
+import org.reknit.symbolic.Planner;
+import org.reknit.symbolic.PlanningProblem;
+import org.reknit.symbolic.WorldOperators;
+import org.reknit.symbolic.WorldReader;
+import org.reknit.symbolic.WorldSnapshot;
+import org.reknit.trace.EventStream;
+
+/**
+ * The paper's repair algorithm (Figure 6; the contract, section 6): at a breakdown, read the symbolic state,
+ * collect and order the candidate goals, ask the planner for each in turn, and splice the first plan found.
+ * Every decision goes on the event stream.
+ */
+public final class Repairer {
+    private final Engine engine;
+    private final Planner planner;
+    private final RepairOptions options;
+    private final World world;
+    private final WorldReader reader;
+    private final WorldOperators operators;
+    private final Map<String, OperatorSchema> schemas = new LinkedHashMap<>();
+    private final CandidateCollector collector;
+    private final GoalGrounder grounder;
+    private final Splicer splicer;
+    private final EventStream events;
+    private final List<RepairAttempt> attempts = new ArrayList<>();
+    private int repairsDone;
+
+    public Repairer(Engine engine, Planner planner, RepairOptions options) {
+        this.engine = engine;
+        this.planner = planner;
+        this.options = options;
+        this.events = engine.events();
+        this.world = mergedWorld(engine.models().models());
+        ScriptRuntime runtime = engine.runtime();
+        this.reader = world == null ? null : new WorldReader(world, runtime);
+        this.operators = new WorldOperators(engine.models(), world == null ? Set.of() : Set.copyOf(world.derived()));
+        for (OperatorSchema s : operators.operators()) schemas.put(s.name(), s);
+        this.collector = new CandidateCollector(engine.models(), options.expansionDepth());
+        this.grounder = new GoalGrounder(runtime);
+        this.splicer = new Splicer(engine.surgery());
+    }
+
+    public List<RepairAttempt> attempts() {
+        return List.copyOf(attempts);
+    }
+
+    public WorldOperators operators() {
+        return operators;
+    }
+
+    /** Tries to repair; on success the tree holds the plan and the engine can go on stepping. */
+    public RepairAttempt repair(Breakdown b) {
+        long start = System.nanoTime();
+        int number = attempts.size() + 1;
+        Node broken = b.node();
+        events.emit(new RepairEvents.RepairStarted(number, b.kind().label(), broken.path(), broken.taskId(),
+                broken.repairDepth() + 1));
+        if (!options.enabled()) return fail(number, b, "repair is switched off", List.of(), 0, start);
+        if (world == null) return fail(number, b, "the model has no symbolic layer (<s:world>), so nothing can be planned",
+                List.of(), 0, start);
+        if (repairsDone >= options.maxRepairs()) {
+            return fail(number, b, "the run already made " + repairsDone + " repairs, the most allowed (maxRepairs)", List.of(), 0, start);
+        }
+        if (broken.repairDepth() >= options.maxNesting()) {
+            return fail(number, b, "the broken step was spliced by a repair nested " + broken.repairDepth()
+                    + " deep, the most allowed (maxNesting)", List.of(), 0, start);
+        }
+        WorldSnapshot snapshot = reader.read();
+        events.emit(new RepairEvents.StateRead(number, snapshot.state().atoms().stream().map(GroundAtom::toString).toList(),
+                snapshot.micros(), snapshot.problems()));
+        List<Candidate> candidates = collector.collect(engine.goal(), b);
+        events.emit(new RepairEvents.CandidatesListed(number, candidates.stream().map(c -> new RepairEvents.CandidateInfo(
+                c.kindLabel(), c.task().id(), c.where(), c.condition().toString(), c.distance(), c.broken())).toList()));
+        PlanningProblem base = problem(snapshot);
+        List<PlannerCall> calls = new ArrayList<>();
+        PlannerCall chosen = null;
+        int solved = 0;
+        for (Candidate c : candidates) {
+            if (chosen != null && !options.solveEveryCandidate()) break;
+            PlannerCall call = plan(number, c, snapshot, base, broken);
+            calls.add(call);
+            if (call.usable()) {
+                solved++;
+                if (chosen == null) chosen = call;
+            }
+        }
+        if (chosen == null) {
+            String why = candidates.isEmpty() ? "no condition in the tree has a symbolic twin to plan for"
+                    : "the planner found no plan for any of the " + candidates.size() + " candidates";
+            return fail(number, b, why, calls, candidates.size(), start);
+        }
+        repairsDone++;
+        List<PlannedStep> steps = steps(chosen.result().plan(), snapshot);
+        Splicer.Result r = splicer.splice(engine.goal(), broken, chosen.candidate(), steps, number, broken.repairDepth() + 1);
+        events.emit(new RepairEvents.Spliced(number, chosen.candidate().kindLabel(), r.target().taskId(), r.target().path(),
+                chosen.result().plan().stream().map(GroundAction::toString).toList(), r.placement(),
+                r.superseded().stream().map(Node::path).toList()));
+        RepairAttempt a = new RepairAttempt(number, b, true, chosen.candidate(), r.target(), chosen.goal(),
+                chosen.result().plan(), r.spliced(), r.superseded(), candidates.size(), solved, calls, null,
+                (System.nanoTime() - start) / 1000);
+        attempts.add(a);
+        return a;
+    }
+
+    private PlannerCall plan(int number, Candidate c, WorldSnapshot snapshot, PlanningProblem base, Node broken) {
+        Node owner = c.isVirtual() ? null : c.node();
+        List<Literal> goal;
+        try {
+            goal = grounder.ground(c.condition(), owner, snapshot);
+        } catch (GoalGrounder.Unsayable e) {
+            PlannerCall call = new PlannerCall(c, List.of(), null, e.getMessage());
+            emitCall(number, call);
+            return call;
+        }
+        PlanResult result;
+        try {
+            result = planner.plan(base.withInitialAndGoal(snapshot.state(), goal), options.bounds());
+        } catch (IllegalArgumentException e) {
+            PlannerCall call = new PlannerCall(c, goal, null, e.getMessage());
+            emitCall(number, call);
+            return call;
+        }
+        PlannerCall call = new PlannerCall(c, goal, result,
+                result.found() && result.plan().isEmpty() ? "already holds in the symbolic state; nothing to splice" : null);
+        emitCall(number, call);
+        return call;
+    }
+
+    private void emitCall(int number, PlannerCall call) {
+        Candidate c = call.candidate();
+        PlanResult r = call.result();
+        events.emit(new RepairEvents.PlannerCalled(number, c.kindLabel(), c.task().id(), c.where(),
+                call.goal().isEmpty() ? c.condition().toString() : GoalGrounder.show(call.goal()), c.distance(),
+                r == null ? "not-asked" : r.status().name().toLowerCase().replace('_', '-'),
+                r == null ? List.of() : r.plan().stream().map(GroundAction::toString).toList(),
+                r == null ? 0 : r.statesGenerated(), r == null ? 0 : r.micros(),
+                r != null && r.limited() ? r.status().name().toLowerCase().replace("limit_", "") : null,
+                call.note() != null ? call.note() : r == null ? null : r.detail()));
+    }
+
+    private List<PlannedStep> steps(List<GroundAction> plan, WorldSnapshot snapshot) {
+        ScriptRuntime runtime = engine.runtime();
+        List<PlannedStep> steps = new ArrayList<>();
+        for (GroundAction a : plan) {
+            OperatorSchema schema = schemas.get(a.operator());
+            TaskClass task = operators.task(a.operator());
+            Map<String, Object> inputs = new LinkedHashMap<>();
+            for (int i = 0; i < a.args().size() && i < schema.parameters().size(); i++) {
+                String symbol = a.args().get(i);
+                Object value = snapshot.valueOf(symbol);
+                if (value == null) value = runtime.fromJava(looksNumeric(symbol) ? (Object) Double.valueOf(symbol) : symbol);
+                inputs.put(schema.parameters().get(i).name(), value);
+            }
+            steps.add(new PlannedStep(task, inputs, a.toString()));
+        }
+        return steps;
+    }
+
+    private static boolean looksNumeric(String s) {
+        return s.matches("-?\\d+(\\.\\d+)?");
+    }
+
+    private PlanningProblem problem(WorldSnapshot snapshot) {
+        Set<String> fluents = new LinkedHashSet<>();
+        for (World.Fluent f : world.fluents()) fluents.add(f.pattern().indicator());
+        return new PlanningProblem(snapshot.objectsByType(), operators.operators(), snapshot.state(), List.of(),
+                world.rules(), Set.copyOf(world.derived()), fluents);
+    }
+
+    private RepairAttempt fail(int number, Breakdown b, String reason, List<PlannerCall> calls, int candidates, long start) {
+        events.emit(new RepairEvents.RepairFailed(number, reason));
+        RepairAttempt a = new RepairAttempt(number, b, false, null, null, List.of(), List.of(), List.of(), List.of(),
+                candidates, 0, calls, reason, (System.nanoTime() - start) / 1000);
+        attempts.add(a);
+        return a;
+    }
+
+    /** All {@code <s:world>} declarations of the loaded models as one; null if there is none. */
+    static World mergedWorld(List<TaskModel> models) {
+        World merged = null;
+        for (TaskModel m : models) {
+            World w = m.world();
+            if (w == null) continue;
+            if (merged == null) {
+                merged = w;
+                continue;
+            }
+            List<World.ObjectDecl> objects = new ArrayList<>(merged.objects());
+            objects.addAll(w.objects());
+            List<World.ObjectGroup> groups = new ArrayList<>(merged.objectGroups());
+            groups.addAll(w.objectGroups());
+            List<World.Fluent> fluents = new ArrayList<>(merged.fluents());
+            fluents.addAll(w.fluents());
+            List<String> derived = new ArrayList<>(merged.derived());
+            derived.addAll(w.derived());
+            merged = new World(objects, groups, fluents, merged.rules() + "\n" + w.rules(), derived, merged.location());
+        }
+        return merged;
+    }
+}

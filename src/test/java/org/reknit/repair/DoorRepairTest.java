@@ -1,0 +1,63 @@
+package org.reknit.repair;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import java.util.Map;
+
+import org.junit.jupiter.api.Test;
+import org.reknit.engine.Node;
+import org.reknit.engine.NodeStatus;
+import org.reknit.engine.TreePrinter;
+import org.reknit.model.Condition;
+
+class DoorRepairTest {
+    private static final Map<String, String> INPUTS = Map.of("item", "world.box", "door", "world.door1");
+    private static final String WIND = "world.door1.open = false; world.door1.locked = true;";
+
+    @Test
+    void theWindIsRepairedWithUnlockAndOpenBeforeWalkthrough() {
+        try (RepairFixture f = RepairFixture.file("models/door.xml", RepairOptions.defaults()).before("Walkthrough", WIND, 1)) {
+            f.start("Transport", INPUTS);
+            assertEquals("succeeded", f.run(), () -> TreePrinter.print(f.engine.goal()));
+            assertEquals(List.of("Pickup", "Unlock", "Open", "Unlock", "Open", "Walkthrough", "Putdown"), f.executed());
+            RepairAttempt a = f.repairer.attempts().get(0);
+            assertTrue(a.repaired());
+            assertEquals(Condition.Kind.PRECONDITION, a.used().kind());
+            assertEquals("Walkthrough", a.used().task().id());
+            assertEquals(0, a.used().distance());
+            assertEquals(List.of("unlock(door1)", "open(door1)"), a.plan().stream().map(Object::toString).toList());
+            Node navigate = f.engine.goal().children().get(1);
+            List<String> inside = navigate.children().stream().map(n -> n.isRepairStep() ? "+" + n.taskId() : n.taskId()).toList();
+            assertEquals(List.of("Unlock", "Open", "+Unlock", "+Open", "Walkthrough"), inside);
+            assertEquals(NodeStatus.SUCCEEDED, f.engine.goal().status());
+            System.out.println(TreePrinter.print(f.engine.goal()));
+        }
+    }
+
+    @Test
+    void withRepairOffTheWindEndsUnrepaired() {
+        try (RepairFixture f = RepairFixture.file("models/door.xml", RepairOptions.defaults().withEnabled(false))
+                .before("Walkthrough", WIND, 1)) {
+            f.start("Transport", INPUTS);
+            assertEquals("unrepaired", f.run());
+            assertFalse(f.repairer.attempts().get(0).repaired());
+            assertEquals(List.of("Pickup", "Unlock", "Open"), f.executed());
+            assertEquals(NodeStatus.FAILED, f.engine.goal().status());
+        }
+    }
+
+    @Test
+    void aWorldThatUndoesEveryRepairEndsUnrepairedWithinTheBound() {
+        RepairOptions options = new RepairOptions(true, 3, 3, 2, org.reknit.symbolic.PlannerBounds.DEFAULT, false);
+        try (RepairFixture f = RepairFixture.file("models/door.xml", options).after("Open", WIND, 1000)) {
+            f.start("Transport", INPUTS);
+            assertEquals("unrepaired", f.run());
+            long repaired = f.repairer.attempts().stream().filter(RepairAttempt::repaired).count();
+            assertEquals(3, repaired);
+            assertTrue(f.repairer.attempts().get(f.repairer.attempts().size() - 1).failure().contains("maxRepairs"));
+        }
+    }
+}
