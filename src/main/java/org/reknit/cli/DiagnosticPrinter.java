@@ -1,0 +1,41 @@
+package org.reknit.cli;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import java.io.PrintWriter;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import org.reknit.model.Diagnostic;
+
+/** Prints diagnostics as text lines ("file:line:col: error: message") or as a JSON array. */
+public final class DiagnosticPrinter {
+    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+
+    private DiagnosticPrinter() {
+    }
+
+    public static void printText(List<Diagnostic> diagnostics, PrintWriter out) {
+        for (Diagnostic d : diagnostics) out.println(d);
+    }
+
+    public static void printJson(List<Diagnostic> diagnostics, PrintWriter out) {
+        List<Map<String, Object>> rows = diagnostics.stream().map(DiagnosticPrinter::row).toList();
+        try {
+            out.println(JSON.writeValueAsString(rows));
+        } catch (JsonProcessingException e) {
+            throw new IllegalStateException("cannot write diagnostics as JSON", e);
+        }
+    }
+
+    static Map<String, Object> row(Diagnostic d) {
+        Map<String, Object> row = new LinkedHashMap<>();
+        row.put("file", d.location().file());
+        row.put("line", d.location().line());
+        row.put("column", d.location().column());
+        row.put("severity", d.severity().label());
+        row.put("message", d.message());
+        return row;
+    }
+}

@@ -1,0 +1,157 @@
+package org.reknit.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import java.util.function.Supplier;
+import org.reknit.experiment.Aggregate;
+import org.reknit.experiment.Experiment;
+import org.reknit.experiment.ExperimentBounds;
+import org.reknit.experiment.ExperimentConfig;
+import org.reknit.experiment.ExperimentResults;
+import org.reknit.experiment.Progress;
+import org.reknit.experiment.ProgressBar;
+import org.reknit.experiment.ResultFiles;
+import org.reknit.experiment.Shape;
+import org.reknit.experiment.TrialRunner;
+import org.reknit.experiment.TrialRunners;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code reknit experiment}: the paper's evaluation on synthetic models. Exit codes: 0 done, 2 bad
+ * options, 3 the experiment could not run (no runner, or results could not be written).
+ */
+@Command(name = "experiment", mixinStandardHelpOptions = true,
+        description = "Run the synthetic-model repair experiment (shapes x symbolic levels x trials) and write "
+                + "CSV, JSON and SVG figures.")
+public final class ExperimentCommand implements Callable<Integer> {
+    static final int EXIT_CANNOT_RUN = 3;
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--shapes", split = ",", paramLabel = "RxSxD",
+            description = "Model shapes: recipes x steps x depth (default: ${DEFAULT-VALUE}).", defaultValue = "3x3x3,1x5x4")
+    List<String> shapes;
+
+    @Option(names = "--levels", split = ",", paramLabel = "P",
+            description = "Symbolic knowledge levels in [0,1] (default: ${DEFAULT-VALUE}).",
+            defaultValue = "0,0.25,0.5,0.75,1")
+    List<Double> levels;
+
+    @Option(names = "--trials", description = "Trials per shape and level (default: ${DEFAULT-VALUE}).",
+            defaultValue = "1000")
+    int trials;
+
+    @Option(names = "--seed", description = "Master seed (default: ${DEFAULT-VALUE}).", defaultValue = "1")
+    long seed;
+
+    @Option(names = "--out", required = true, paramLabel = "DIR", description = "Directory for the results.")
+    Path out;
+
+    @Option(names = "--max-plan-length", defaultValue = "8", description = "Longest repair plan (default: ${DEFAULT-VALUE}).")
+    int maxPlanLength;
+
+    @Option(names = "--max-states", defaultValue = "20000", description = "States a planner call may generate (default: ${DEFAULT-VALUE}).")
+    int maxStates;
+
+    @Option(names = "--planner-timeout-ms", defaultValue = "2000", description = "Time per planner call (default: ${DEFAULT-VALUE}).")
+    long plannerTimeoutMillis;
+
+    @Option(names = "--max-repairs", defaultValue = "10", description = "Repairs per run (default: ${DEFAULT-VALUE}).")
+    int maxRepairs;
+
+    @Option(names = "--write-models", description = "Also write each trial's model and scenario under DIR/models.")
+    boolean writeModels;
+
+    @Option(names = "--threads", defaultValue = "2", description = "Worker threads, one runner each (default: ${DEFAULT-VALUE}).")
+    int threads;
+
+    private final Supplier<Supplier<TrialRunner>> runnerFactory;
+    private final Supplier<Progress> progressFactory;
+
+    public ExperimentCommand() {
+        this(TrialRunners::pipeline, ProgressBar::onStderr);
+    }
+
+    /** For tests: other runners and progress output. */
+    ExperimentCommand(Supplier<Supplier<TrialRunner>> runnerFactory, Supplier<Progress> progressFactory) {
+        this.runnerFactory = runnerFactory;
+        this.progressFactory = progressFactory;
+    }
+
+    @Override
+    public Integer call() {
+        ExperimentConfig config = config();
+        PrintWriter err = spec.commandLine().getErr();
+        PrintWriter stdout = spec.commandLine().getOut();
+        ExperimentResults results;
+        try {
+            results = new Experiment(config, runnerFactory.get(), progressFactory.get()).run();
+        } catch (UnsupportedOperationException e) {
+            err.println("reknit experiment: cannot run trials: " + e.getMessage());
+            err.flush();
+            return EXIT_CANNOT_RUN;
+        }
+        try {
+            List<Path> written = ResultFiles.write(out, results);
+            for (Aggregate a : results.aggregates()) stdout.println(summary(a));
+            stdout.println("wrote " + written.size() + " files to " + out + String.format(Locale.ROOT,
+                    " (%d trials in %.1f s)", results.records().size(), results.wallSeconds()));
+            stdout.flush();
+        } catch (IOException e) {
+            err.println("reknit experiment: cannot write results to " + out + ": " + e.getMessage());
+            err.flush();
+            return EXIT_CANNOT_RUN;
+        }
+        return 0;
+    }
+
+    private ExperimentConfig config() {
+        List<Shape> parsed = new ArrayList<>();
+        for (String s : shapes) {
+            try {
+                parsed.add(Shape.parse(s));
+            } catch (IllegalArgumentException e) {
+                throw bad("--shapes: " + e.getMessage());
+            }
+        }
+        for (double level : levels) {
+            if (!(level >= 0 && level <= 1)) throw bad("--levels: each level must be in [0, 1], got " + level);
+        }
+        if (trials < 1) throw bad("--trials must be at least 1, got " + trials);
+        if (threads < 1) throw bad("--threads must be at least 1, got " + threads);
+        if (maxPlanLength < 1) throw bad("--max-plan-length must be at least 1, got " + maxPlanLength);
+        if (maxStates < 1) throw bad("--max-states must be at least 1, got " + maxStates);
+        if (plannerTimeoutMillis < 1) throw bad("--planner-timeout-ms must be at least 1, got " + plannerTimeoutMillis);
+        if (maxRepairs < 0) throw bad("--max-repairs must not be negative, got " + maxRepairs);
+        ExperimentBounds bounds = new ExperimentBounds(maxPlanLength, maxStates, plannerTimeoutMillis, maxRepairs);
+        return new ExperimentConfig(parsed, levels, trials, seed, bounds, threads, writeModels ? out.resolve("models") : null);
+    }
+
+    private ParameterException bad(String message) {
+        return new ParameterException(spec.commandLine(), message);
+    }
+
+    private static String summary(Aggregate a) {
+        return String.format(Locale.ROOT, "%-7s p=%-5s repaired %s of %d breakdowns, candidates solved %s, errors %d",
+                a.shape(), trim(a.level()), percent(a.repairShare()), a.breakdowns(),
+                percent(a.candidateSolveShare()), a.errors());
+    }
+
+    private static String trim(double level) {
+        return String.format(Locale.ROOT, "%s", level).replaceAll("\\.0$", "");
+    }
+
+    private static String percent(double share) {
+        return Double.isNaN(share) ? "-" : String.format(Locale.ROOT, "%.1f%%", share * 100);
+    }
+}

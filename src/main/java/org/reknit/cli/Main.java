@@ -1,0 +1,68 @@
+package org.reknit.cli;
+
+import java.io.PrintWriter;
+import java.util.concurrent.Callable;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Spec;
+
+/**
+ * The {@code reknit} command. Users never see a stack trace: bad usage exits 2 with a message, an
+ * unexpected exception is reported as a defect and exits 3.
+ */
+@Command(name = "reknit", mixinStandardHelpOptions = true, version = "reknit 0.1.0",
+        description = "Executes CEA-2018 task models reactively and repairs breakdowns with a STRIPS planner.",
+        subcommands = {
+                ValidateCommand.class,
+                // RunCommand.class, ExperimentCommand.class: add subcommands here
+        })
+public final class Main implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() {
+        PrintWriter err = spec.commandLine().getErr();
+        err.println("reknit: missing command");
+        spec.commandLine().usage(err);
+        return ExitCodes.BAD_INPUT;
+    }
+
+    public static void main(String[] args) {
+        System.exit(run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true)));
+    }
+
+    /** Runs the command line with the given output streams; returns the exit code. */
+    public static int run(String[] args, PrintWriter out, PrintWriter err) {
+        try {
+            return commandLine(out, err).execute(args);
+        } catch (Throwable t) { // picocli lets Errors through; they are defects too
+            return reportDefect(t, err);
+        } finally {
+            out.flush();
+            err.flush();
+        }
+    }
+
+    static CommandLine commandLine(PrintWriter out, PrintWriter err) {
+        CommandLine cl = new CommandLine(new Main());
+        cl.setOut(out);
+        cl.setErr(err);
+        cl.setParameterExceptionHandler((ex, args) -> {
+            PrintWriter e = ex.getCommandLine().getErr();
+            e.println("reknit: " + ex.getMessage());
+            e.println("Try '" + ex.getCommandLine().getCommandSpec().qualifiedName() + " --help' for more information.");
+            return ExitCodes.BAD_INPUT;
+        });
+        cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> reportDefect(ex, commandLine.getErr()));
+        return cl;
+    }
+
+    private static int reportDefect(Throwable t, PrintWriter err) {
+        err.println("reknit: internal error (a defect in reknit, please report it): " + t.getClass().getName()
+                + (t.getMessage() == null ? "" : ": " + t.getMessage()));
+        err.flush();
+        return ExitCodes.INTERNAL_ERROR;
+    }
+}

@@ -1,0 +1,46 @@
+package org.reknit.cli;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.function.Supplier;
+import org.reknit.model.Diagnostic;
+import org.reknit.model.load.LoadResult;
+import org.reknit.model.load.ModelLoader;
+import org.reknit.script.GraalScriptRuntime;
+import org.reknit.script.ScriptPolicy;
+import org.reknit.script.ScriptRuntime;
+
+/**
+ * Full validation of model files: the loader's schema and meaning passes, then the JavaScript syntax pass.
+ * {@code reknit validate} uses it; {@code reknit run} can too, before executing anything.
+ */
+public final class ModelValidation {
+    private final Supplier<ScriptRuntime> runtimes;
+
+    /** Validation with a sandboxed GraalJS runtime for the syntax pass. */
+    public ModelValidation() {
+        this(() -> new GraalScriptRuntime(ScriptPolicy.sandboxed()));
+    }
+
+    /** {@code runtimes} null skips the JavaScript pass. */
+    public ModelValidation(Supplier<ScriptRuntime> runtimes) {
+        this.runtimes = runtimes;
+    }
+
+    public LoadResult validate(List<Path> files) {
+        LoadResult loaded = new ModelLoader().load(files);
+        if (runtimes == null || loaded.models().isEmpty()) return loaded;
+        List<Diagnostic> all = new ArrayList<>(loaded.diagnostics());
+        try (ScriptRuntime runtime = runtimes.get()) {
+            all.addAll(new ScriptSyntaxCheck(runtime).check(loaded.models()));
+        }
+        List<String> order = files.stream().map(Path::toString).toList();
+        all.sort(Comparator.comparingInt((Diagnostic d) -> {
+            int i = order.indexOf(d.location().file());
+            return i < 0 ? Integer.MAX_VALUE : i;
+        }).thenComparingInt(d -> d.location().line()).thenComparingInt(d -> d.location().column()));
+        return new LoadResult(loaded.models(), all, loaded.modelSet());
+    }
+}
