@@ -67,6 +67,10 @@ final class FailureTranslator {
         }
         SourceSection location = e.getSourceLocation();
         int line = location == null ? 1 : location.getStartLine();
+        if (line > userLines) {
+            // The parser stumbled on the wrapper's closing text: to the user, their script ended too soon.
+            first = first.replaceFirst("but found .*$", "but the script ends");
+        }
         line = Math.max(1, Math.min(line, userLines));
         return "line " + line + ": " + first;
     }

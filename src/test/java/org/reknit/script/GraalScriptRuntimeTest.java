@@ -104,6 +104,8 @@ class GraalScriptRuntimeTest {
         assertTrue(g.getMessage().startsWith("line 1: Expected"), g.getMessage());
         ScriptFailure unclosed = assertThrows(ScriptFailure.class, () -> expr("(a +\n b"));
         assertTrue(unclosed.getMessage().startsWith("line 2: "), unclosed.getMessage());
+        ScriptFailure early = assertThrows(ScriptFailure.class, () -> expr("world.box +"));
+        assertEquals("line 1: Expected an operand but the script ends", early.getMessage());
     }
 
     @Test

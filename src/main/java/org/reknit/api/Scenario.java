@@ -1,0 +1,46 @@
+package org.reknit.api;
+
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import org.reknit.model.SourceLocation;
+
+/**
+ * What happens in one run (spec section 7): the goal task, JS expressions for its input slots, events
+ * in the world, repair settings and whether the scenario asks for trusted scripts ({@code null}: it
+ * does not say, the command line decides). Locations point into the scenario file for messages.
+ *
+ * @param inputs         slot name to JS expression, in the file's order (unmodifiable)
+ * @param inputLocations where each input's expression is written
+ */
+public record Scenario(String fileName, String goal, SourceLocation goalLocation, Map<String, String> inputs,
+                       Map<String, SourceLocation> inputLocations, List<ScenarioEvent> events,
+                       RepairSettings repair, Boolean trustScripts) {
+
+    public Scenario {
+        Objects.requireNonNull(fileName, "fileName");
+        Objects.requireNonNull(goal, "goal");
+        goalLocation = goalLocation == null ? new SourceLocation(fileName, 0, 0) : goalLocation;
+        inputs = Collections.unmodifiableMap(new LinkedHashMap<>(inputs));
+        inputLocations = Collections.unmodifiableMap(new LinkedHashMap<>(inputLocations));
+        events = List.copyOf(events);
+        repair = repair == null ? RepairSettings.DEFAULT : repair;
+    }
+
+    /** A scenario with nothing but a goal, for a run without a scenario file. */
+    public static Scenario forGoal(String goal) {
+        String name = "<command line>";
+        return new Scenario(name, goal, new SourceLocation(name, 0, 0), Map.of(), Map.of(), List.of(),
+                RepairSettings.DEFAULT, null);
+    }
+
+    public SourceLocation inputLocation(String slot) {
+        return inputLocations.getOrDefault(slot, goalLocation);
+    }
+
+    public Scenario withRepair(RepairSettings settings) {
+        return new Scenario(fileName, goal, goalLocation, inputs, inputLocations, events, settings, trustScripts);
+    }
+}

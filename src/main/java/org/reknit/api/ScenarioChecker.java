@@ -1,0 +1,56 @@
+package org.reknit.api;
+
+import java.util.ArrayList;
+import java.util.Collection;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.function.Predicate;
+import org.reknit.model.SourceLocation;
+import org.reknit.script.ScriptMode;
+import org.reknit.script.ScriptRuntime;
+
+/**
+ * What a scenario file cannot show by itself: that its task ids name tasks of the model and that its
+ * scripts compile. Each problem is one message "file:line:col: problem"; an empty list means usable.
+ */
+public final class ScenarioChecker {
+    private ScenarioChecker() {
+    }
+
+    /**
+     * @param taskExists   whether the model has a task with this id (it may accept qualified ids)
+     * @param knownTaskIds the ids to suggest from when one is misspelt
+     * @param runtime      used only to parse scripts, never to run them
+     */
+    public static List<String> check(Scenario scenario, Predicate<String> taskExists,
+                                     Collection<String> knownTaskIds, ScriptRuntime runtime) {
+        List<String> problems = new ArrayList<>();
+        checkTask(scenario.goal(), scenario.goalLocation(), "goal", taskExists, knownTaskIds, problems);
+        for (Map.Entry<String, String> input : scenario.inputs().entrySet()) {
+            Optional<String> error = runtime.syntaxError(input.getValue(), ScriptMode.EXPRESSION);
+            error.ifPresent(e -> problems.add(scenario.inputLocation(input.getKey()) + ": input \"" + input.getKey()
+                    + "\" is not a JavaScript expression: " + e));
+        }
+        for (ScenarioEvent event : scenario.events()) {
+            String what = "event \"" + event.label() + "\"";
+            if (event.before() != null) {
+                checkTask(event.before(), event.targetLocation(), what + ": \"before\"", taskExists, knownTaskIds, problems);
+            }
+            if (event.after() != null) {
+                checkTask(event.after(), event.targetLocation(), what + ": \"after\"", taskExists, knownTaskIds, problems);
+            }
+            runtime.syntaxError(event.script(), ScriptMode.PROGRAM).ifPresent(e ->
+                    problems.add(event.scriptLocation() + ": " + what + ": the script does not compile: " + e));
+        }
+        return problems;
+    }
+
+    private static void checkTask(String id, SourceLocation at, String what, Predicate<String> taskExists,
+                                  Collection<String> knownTaskIds, List<String> problems) {
+        if (!taskExists.test(id)) {
+            problems.add(at + ": " + what + " names no task of the model: \"" + id + "\""
+                    + ScenarioSuggestions.didYouMean(id, knownTaskIds));
+        }
+    }
+}

@@ -1,0 +1,67 @@
+package org.reknit.api;
+
+import java.util.ArrayList;
+import java.util.List;
+
+import org.reknit.engine.EngineHooks;
+import org.reknit.engine.Node;
+import org.reknit.script.ScriptFailure;
+import org.reknit.script.ScriptRuntime;
+import org.reknit.trace.EventStream;
+import org.reknit.trace.TraceEvent;
+
+/** Fires a scenario's events at the engine's hooks, each at most {@code times} times. */
+final class ScenarioHooks implements EngineHooks {
+    /** A scenario event ran; {@code error} is set if its script failed. */
+    record Fired(String label, String trigger, String node, String task, String error) implements TraceEvent {
+        public String type() { return "world-event"; }
+    }
+
+    private final ScriptRuntime runtime;
+    private final EventStream events;
+    private final List<ScenarioEvent> scenarioEvents;
+    private final int[] remaining;
+
+    ScenarioHooks(Scenario scenario, ScriptRuntime runtime, EventStream events) {
+        this.runtime = runtime;
+        this.events = events;
+        this.scenarioEvents = new ArrayList<>(scenario.events());
+        this.remaining = scenarioEvents.stream().mapToInt(ScenarioEvent::times).toArray();
+    }
+
+    @Override
+    public boolean before(Node node) {
+        return fire(ScenarioEvent.Trigger.BEFORE, node, 0);
+    }
+
+    @Override
+    public boolean after(Node node) {
+        return fire(ScenarioEvent.Trigger.AFTER, node, 0);
+    }
+
+    @Override
+    public boolean beforePrimitive(int step, Node node) {
+        return fire(ScenarioEvent.Trigger.AT_STEP, node, step);
+    }
+
+    private boolean fire(ScenarioEvent.Trigger trigger, Node node, int step) {
+        boolean any = false;
+        for (int i = 0; i < scenarioEvents.size(); i++) {
+            ScenarioEvent e = scenarioEvents.get(i);
+            if (remaining[i] == 0 || e.trigger() != trigger) continue;
+            boolean matches = trigger == ScenarioEvent.Trigger.AT_STEP ? e.atStep() == step
+                    : e.taskId().equals(node.taskId()) || e.taskId().equals(node.task().ref().qualified());
+            if (!matches) continue;
+            remaining[i]--;
+            String error = null;
+            try {
+                runtime.runGlobal(e.script(), e.scriptLocation() + ": event \"" + e.label() + "\"");
+            } catch (ScriptFailure f) {
+                error = f.getMessage();
+            }
+            events.emit(new Fired(e.label(), trigger.name().toLowerCase().replace('_', '-'), node.path(), node.taskId(), error));
+            any = true;
+        }
+        return any;
+    }
+}
