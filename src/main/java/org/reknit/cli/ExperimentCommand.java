@@ -82,8 +82,8 @@ public final class ExperimentCommand implements Callable<Integer> {
         this(TrialRunners::pipeline, ProgressBar::onStderr);
     }
 
-    /** For tests: other runners and progress output. */
-    ExperimentCommand(Supplier<Supplier<TrialRunner>> runnerFactory, Supplier<Progress> progressFactory) {
+    /** With other runners and progress output (tests, other front ends). */
+    public ExperimentCommand(Supplier<Supplier<TrialRunner>> runnerFactory, Supplier<Progress> progressFactory) {
         this.runnerFactory = runnerFactory;
         this.progressFactory = progressFactory;
     }
