@@ -1,0 +1,85 @@
+package org.reknit.symbolic;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Random;
+import java.util.Set;
+import org.reknit.model.Atom;
+import org.reknit.model.Literal;
+import org.reknit.model.Term;
+
+/** Small random STRIPS problems over p/1, q/1, r/2 and s/0, with negative preconditions and goals. */
+final class RandomProblems {
+    private RandomProblems() { }
+
+    static PlanningProblem generate(long seed) {
+        Random rnd = new Random(seed);
+        int objectCount = 1 + rnd.nextInt(3);
+        List<String> objects = new ArrayList<>();
+        for (int i = 1; i <= objectCount; i++) objects.add(i == 3 && rnd.nextInt(4) == 0 ? "3" : "o" + i);
+        int opCount = 2 + rnd.nextInt(5);
+        List<OperatorSchema> ops = new ArrayList<>();
+        for (int i = 0; i < opCount; i++) ops.add(operator("op" + i, rnd, objects));
+        List<GroundAtom> init = new ArrayList<>();
+        for (GroundAtom a : allAtoms(objects)) if (rnd.nextInt(10) < 3) init.add(a);
+        List<Literal> goal = new ArrayList<>();
+        int goalCount = 1 + rnd.nextInt(3);
+        for (int i = 0; i < goalCount; i++) {
+            goal.add(new Literal(rnd.nextInt(10) >= 2, randomAtom(rnd, List.of(), objects, true)));
+        }
+        return new PlanningProblem(Map.of("T", objects), ops, SymbolicState.of(init), goal, "", Set.of(),
+                Set.of("p/1", "q/1", "r/2", "s/0"));
+    }
+
+    private static OperatorSchema operator(String name, Random rnd, List<String> objects) {
+        int paramCount = rnd.nextInt(3);
+        List<Parameter> params = new ArrayList<>();
+        List<String> names = new ArrayList<>();
+        for (int i = 0; i < paramCount; i++) {
+            params.add(new Parameter("x" + i, "T"));
+            names.add("x" + i);
+        }
+        List<Literal> pre = new ArrayList<>();
+        int preCount = rnd.nextInt(4);
+        for (int i = 0; i < preCount; i++) pre.add(new Literal(rnd.nextInt(10) >= 3, randomAtom(rnd, names, objects, false)));
+        List<Atom> add = new ArrayList<>();
+        int addCount = 1 + rnd.nextInt(3);
+        for (int i = 0; i < addCount; i++) add.add(randomAtom(rnd, names, objects, false));
+        List<Atom> del = new ArrayList<>();
+        int delCount = rnd.nextInt(3);
+        for (int i = 0; i < delCount; i++) del.add(randomAtom(rnd, names, objects, false));
+        return new OperatorSchema(name, params, pre, add, del);
+    }
+
+    private static Atom randomAtom(Random rnd, List<String> params, List<String> objects, boolean goal) {
+        int which = rnd.nextInt(4);
+        String predicate = switch (which) {
+            case 0 -> "p";
+            case 1 -> "q";
+            case 2 -> "r";
+            default -> "s";
+        };
+        int arity = which == 2 ? 2 : which == 3 ? 0 : 1;
+        List<Term> args = new ArrayList<>();
+        for (int i = 0; i < arity; i++) args.add(randomArg(rnd, params, objects, goal));
+        return new Atom(predicate, args);
+    }
+
+    private static Term randomArg(Random rnd, List<String> params, List<String> objects, boolean goal) {
+        if (goal && rnd.nextInt(5) == 0) return new Term.Variable(rnd.nextBoolean() ? "X" : "Y", null);
+        if (!params.isEmpty() && rnd.nextInt(5) != 0) return new Term.SlotRef(params.get(rnd.nextInt(params.size())));
+        return new Term.Constant(objects.get(rnd.nextInt(objects.size())));
+    }
+
+    private static List<GroundAtom> allAtoms(List<String> objects) {
+        List<GroundAtom> all = new ArrayList<>();
+        all.add(GroundAtom.of("s"));
+        for (String o : objects) {
+            all.add(GroundAtom.of("p", o));
+            all.add(GroundAtom.of("q", o));
+            for (String o2 : objects) all.add(GroundAtom.of("r", o, o2));
+        }
+        return all;
+    }
+}
