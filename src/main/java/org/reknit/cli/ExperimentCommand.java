@@ -26,14 +26,15 @@ import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Spec;
 
 /**
- * {@code reknit experiment}: the paper's evaluation on synthetic models. Exit codes: 0 done, 2 bad
- * options, 3 the experiment could not run (no runner, or results could not be written).
+ * {@code reknit experiment}: the paper's evaluation on synthetic models (docs/EVALUATION.md). Exit codes:
+ * 0 done, 2 bad options, 3 the experiment could not run (no runner, or results could not be written).
+ * Trials that fail one by one do not change the exit code; they are counted as errors in the results.
  */
 @Command(name = "experiment", mixinStandardHelpOptions = true,
         description = "Run the synthetic-model repair experiment (shapes x symbolic levels x trials) and write "
                 + "CSV, JSON and SVG figures.")
 public final class ExperimentCommand implements Callable<Integer> {
-    static final int EXIT_CANNOT_RUN = 3;
+    static final int EXIT_CANNOT_RUN = ExitCodes.INTERNAL_ERROR;
 
     @Spec
     CommandSpec spec;
