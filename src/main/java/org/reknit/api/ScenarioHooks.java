@@ -8,15 +8,9 @@ import org.reknit.engine.Node;
 import org.reknit.script.ScriptFailure;
 import org.reknit.script.ScriptRuntime;
 import org.reknit.trace.EventStream;
-import org.reknit.trace.TraceEvent;
 
 /** Fires a scenario's events at the engine's hooks, each at most {@code times} times. */
 final class ScenarioHooks implements EngineHooks {
-    /** A scenario event ran; {@code error} is set if its script failed. */
-    record Fired(String label, String trigger, String node, String task, String error) implements TraceEvent {
-        public String type() { return "world-event"; }
-    }
-
     private final ScriptRuntime runtime;
     private final EventStream events;
     private final List<ScenarioEvent> scenarioEvents;
@@ -59,7 +53,7 @@ final class ScenarioHooks implements EngineHooks {
             } catch (ScriptFailure f) {
                 error = f.getMessage();
             }
-            events.emit(new Fired(e.label(), trigger.name().toLowerCase().replace('_', '-'), node.path(), node.taskId(), error));
+            events.emit(new WorldEventFired(e.label(), trigger.name().toLowerCase().replace('_', '-'), node.path(), node.taskId(), error));
             any = true;
         }
         return any;

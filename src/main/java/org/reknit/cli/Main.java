@@ -15,7 +15,8 @@ import picocli.CommandLine.Spec;
         description = "Executes CEA-2018 task models reactively and repairs breakdowns with a STRIPS planner.",
         subcommands = {
                 ValidateCommand.class,
-                // RunCommand.class, ExperimentCommand.class: add subcommands here
+                RunCommand.class,
+                ExperimentCommand.class,
         })
 public final class Main implements Callable<Integer> {
     @Spec

@@ -1,0 +1,43 @@
+package org.reknit.api;
+
+import java.util.List;
+
+/**
+ * The result of a run (the contract, section 8), built from the event stream. {@code outcome} is
+ * {@code succeeded}, {@code failed} or {@code unrepaired}; {@code executed} lists primitive task ids in the
+ * order they ran, repair steps included; {@code reason} says in a sentence why a run did not succeed.
+ */
+public record RunReport(String model, String scenario, String goal, String outcome, String reason,
+                        List<String> executed, List<BreakdownReport> breakdowns, List<String> scriptErrors,
+                        TreeNode tree, Timing timing) {
+    public RunReport {
+        executed = List.copyOf(executed);
+        breakdowns = List.copyOf(breakdowns);
+        scriptErrors = List.copyOf(scriptErrors);
+    }
+
+    public boolean achieved() {
+        return "succeeded".equals(outcome);
+    }
+
+    /** One breakdown and what repair made of it. {@code repair} is null when it was not repaired. */
+    public record BreakdownReport(String kind, String task, String node, boolean repaired, Repair repair,
+                                  String reason, List<String> state, int candidates, Planner planner) { }
+
+    /** {@code goal} is the candidate used; {@code plan} the ground operators spliced. */
+    public record Repair(Goal goal, List<String> plan, String placement, List<String> superseded) { }
+
+    public record Goal(String kind, String task, String node, String condition, int distance) { }
+
+    /** The planner's figures for one breakdown: calls made, states generated and time, summed over the calls. */
+    public record Planner(int calls, int states, long micros, List<Call> perCall) { }
+
+    public record Call(String kind, String task, String goal, int distance, String status, String bound,
+                       List<String> plan, int states, long micros) { }
+
+    /** The final tree: status, and T/F/? or "-" for each condition the task has. */
+    public record TreeNode(String task, String step, String status, boolean repairStep, Integer repair,
+                           String precondition, String postcondition, String recipe, List<TreeNode> children) { }
+
+    public record Timing(long loadMicros, long runMicros) { }
+}

@@ -1,0 +1,190 @@
+package org.reknit.api;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+import org.reknit.engine.Engine;
+import org.reknit.engine.Node;
+import org.reknit.engine.StepResult;
+import org.reknit.engine.TreePrinter;
+import org.reknit.model.Script;
+import org.reknit.model.TaskClass;
+import org.reknit.model.TaskModel;
+import org.reknit.model.load.LoadResult;
+import org.reknit.repair.RepairAttempt;
+import org.reknit.repair.RepairOptions;
+import org.reknit.repair.Repairer;
+import org.reknit.script.GraalScriptRuntime;
+import org.reknit.script.ScriptFailure;
+import org.reknit.script.ScriptPolicy;
+import org.reknit.symbolic.Planner;
+import org.reknit.symbolic.PrologStripsPlanner;
+import org.reknit.trace.EventListener;
+import org.reknit.trace.EventStream;
+
+/**
+ * One run of a goal on loaded models: the embedding API. Open it, subscribe to {@link #events()} if you want
+ * the trace, then {@link #run()} (autonomously, repairing breakdowns) or drive {@link #engine()} yourself.
+ * <pre>
+ *   try (Session s = Session.open(loaded, ScenarioParser.parse(path), RunOptions.defaults())) {
+ *       RunReport report = s.run();
+ *   }
+ * </pre>
+ */
+public final class Session implements AutoCloseable {
+    private final LoadResult models;
+    private final Scenario scenario;
+    private final GraalScriptRuntime runtime;
+    private final EventStream events = new EventStream();
+    private final ReportBuilder report = new ReportBuilder();
+    private final Engine engine;
+    private final Repairer repairer;
+    private final long loadMicros;
+    private Node goal;
+
+    private Session(LoadResult models, Scenario scenario, RunOptions options, Planner planner) {
+        long start = System.nanoTime();
+        this.models = models;
+        this.scenario = scenario;
+        this.runtime = new GraalScriptRuntime(new ScriptPolicy(trust(scenario, options), options.scriptTimeout()));
+        events.subscribe(report);
+        try {
+            this.engine = new Engine(models.modelSet(), runtime, events, options.engine());
+            runInitScripts();
+            this.repairer = new Repairer(engine, planner, repairOptions(scenario, options));
+            engine.setHooks(new ScenarioHooks(scenario, runtime, events));
+            start();
+        } catch (RuntimeException e) {
+            runtime.close();
+            throw e;
+        }
+        this.loadMicros = (System.nanoTime() - start) / 1000;
+    }
+
+    /** Opens a run; throws {@link RunSetupException} with a located message on bad input. */
+    public static Session open(LoadResult models, Scenario scenario, RunOptions options) {
+        return open(models, scenario, options, new PrologStripsPlanner());
+    }
+
+    /** As {@link #open(LoadResult, Scenario, RunOptions)}, with a planner of your choice (it is not closed). */
+    public static Session open(LoadResult models, Scenario scenario, RunOptions options, Planner planner) {
+        if (!models.ok()) throw new RunSetupException("the models have errors: " + models.errors().get(0));
+        return new Session(models, scenario, options, planner);
+    }
+
+    private static boolean trust(Scenario scenario, RunOptions options) {
+        return options.trustScripts() || Boolean.TRUE.equals(scenario.trustScripts());
+    }
+
+    private static RepairOptions repairOptions(Scenario scenario, RunOptions options) {
+        RepairSettings s = options.repairOverride() != null ? options.repairOverride() : scenario.repair();
+        return new RepairOptions(s.enabled(), s.maxRepairs(), s.maxDepth(), RepairOptions.defaults().expansionDepth(),
+                s.plannerBounds(), options.solveEveryCandidate());
+    }
+
+    private void runInitScripts() {
+        for (TaskModel m : models.models()) {
+            for (Script s : m.initScripts()) {
+                try {
+                    runtime.runGlobal(s.text(), s.location() + ": init script");
+                } catch (ScriptFailure f) {
+                    String hint = f.reason() == ScriptFailure.Reason.DENIED || f.getMessage().contains("sandbox")
+                            ? " (scripts that need Java run only with --trust-scripts)" : "";
+                    throw new RunSetupException(s.location() + ": the init script failed: " + f.getMessage() + hint);
+                }
+            }
+        }
+    }
+
+    private void start() {
+        TaskClass task = findGoal(scenario.goal());
+        if (task == null) {
+            List<String> ids = new ArrayList<>();
+            for (TaskClass t : models.modelSet().tasks()) ids.add(t.id());
+            throw new RunSetupException(scenario.goalLocation() + ": the goal names no task of the model: \""
+                    + scenario.goal() + "\"" + ScenarioSuggestions.didYouMean(scenario.goal(), ids));
+        }
+        Map<String, Object> inputs = new LinkedHashMap<>();
+        for (Map.Entry<String, String> e : scenario.inputs().entrySet()) {
+            if (task.slot(e.getKey()) == null) {
+                throw new RunSetupException(scenario.inputLocation(e.getKey()) + ": " + task.id() + " has no slot \""
+                        + e.getKey() + "\"");
+            }
+            try {
+                inputs.put(e.getKey(), runtime.evalGlobal(e.getValue(), scenario.inputLocation(e.getKey()) + ": input " + e.getKey()));
+            } catch (ScriptFailure f) {
+                throw new RunSetupException(scenario.inputLocation(e.getKey()) + ": the input \"" + e.getKey()
+                        + "\" could not be evaluated: " + f.getMessage());
+            }
+        }
+        goal = engine.start(task, inputs);
+    }
+
+    private TaskClass findGoal(String id) {
+        for (TaskClass t : models.modelSet().tasks()) {
+            if (t.ref().qualified().equals(id)) return t;
+        }
+        return models.modelSet().findById(id);
+    }
+
+    public Engine engine() { return engine; }
+
+    public EventStream events() { return events; }
+
+    public Repairer repairer() { return repairer; }
+
+    public List<RepairAttempt> repairs() { return repairer.attempts(); }
+
+    public void subscribe(EventListener listener) { events.subscribe(listener); }
+
+    /** Runs the goal to its end: succeeded, failed, or unrepaired at a breakdown repair could not mend. */
+    public RunReport run() {
+        long start = System.nanoTime();
+        String outcome;
+        String reason = null;
+        while (true) {
+            StepResult r = engine.step();
+            if (r instanceof StepResult.Executed || r instanceof StepResult.Progressed) continue;
+            if (r instanceof StepResult.Finished f) {
+                outcome = f.achieved() ? "succeeded" : "failed";
+                if (!f.achieved()) reason = "the goal " + goal.taskId() + " failed";
+                break;
+            }
+            if (r instanceof StepResult.BrokeDown b) {
+                RepairAttempt a = repairer.repair(b.breakdown());
+                if (a.repaired()) continue;
+                engine.giveUp(b.breakdown());
+                outcome = "unrepaired";
+                reason = b.breakdown().detail() + " (" + b.breakdown().kind().label() + " breakdown at "
+                        + b.breakdown().node().path() + "); not repaired: " + a.failure();
+                break;
+            }
+            if (r instanceof StepResult.Waiting w) {
+                outcome = "failed";
+                reason = "nothing more can be done without someone else: " + w.reason();
+                break;
+            }
+            StepResult.StepLimit limit = (StepResult.StepLimit) r;
+            outcome = "failed";
+            reason = "stopped after " + limit.steps() + " engine steps (a loop?)";
+            break;
+        }
+        long runMicros = (System.nanoTime() - start) / 1000;
+        String modelName = models.models().isEmpty() ? null : models.models().get(models.models().size() - 1).file();
+        return new RunReport(modelName, scenario.fileName(), goal.taskId(), outcome, reason, report.executed,
+                report.breakdowns, report.scriptErrors, ReportBuilder.tree(goal),
+                new RunReport.Timing(loadMicros, runMicros));
+    }
+
+    /** The live tree as text, as the command line prints it. */
+    public String tree() {
+        return TreePrinter.print(goal);
+    }
+
+    @Override
+    public void close() {
+        runtime.close();
+    }
+}

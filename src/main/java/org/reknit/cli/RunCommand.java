@@ -1,0 +1,184 @@
+package org.reknit.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.List;
+import java.util.concurrent.Callable;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+
+import org.reknit.api.RepairSettings;
+import org.reknit.api.RunOptions;
+import org.reknit.api.RunReport;
+import org.reknit.api.RunSetupException;
+import org.reknit.api.Scenario;
+import org.reknit.api.ScenarioChecker;
+import org.reknit.api.ScenarioException;
+import org.reknit.api.ScenarioParser;
+import org.reknit.api.Session;
+import org.reknit.model.TaskClass;
+import org.reknit.model.load.LoadResult;
+import org.reknit.script.GraalScriptRuntime;
+import org.reknit.script.ScriptPolicy;
+import org.reknit.script.ScriptRuntime;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** {@code reknit run}: executes a goal, repairing breakdowns, and prints the tree and trace or a JSON report. */
+@Command(name = "run", mixinStandardHelpOptions = true,
+        description = "Executes the goal of a scenario on task models, repairing breakdowns with the symbolic planner.")
+public final class RunCommand implements Callable<Integer> {
+    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(paramLabel = "MODEL.xml", arity = "1..*",
+            description = "Model files, loaded in this order (a model's references must come before it).")
+    List<Path> models;
+
+    @Option(names = "--scenario", paramLabel = "FILE.json", description = "Goal, inputs, world events and repair settings.")
+    Path scenarioFile;
+
+    @Option(names = "--goal", paramLabel = "TASK", description = "The goal task, when there is no scenario (or to override its goal).")
+    String goal;
+
+    @Option(names = "--json", description = "Print the JSON report on stdout instead of the tree and trace.")
+    boolean json;
+
+    @Option(names = "--trust-scripts", description = "Let the model's scripts use Java (as Disco models may). Off by default: scripts are sandboxed.")
+    boolean trustScripts;
+
+    @Option(names = "--no-repair", description = "Do not repair breakdowns: a breakdown ends the run unrepaired.")
+    boolean noRepair;
+
+    @Option(names = "--max-repairs", paramLabel = "N", description = "Most repairs in one run (default: scenario, else 10).")
+    Integer maxRepairs;
+
+    @Option(names = "--max-nesting", paramLabel = "N", description = "How deep a repair of a repair step may go (default 3).")
+    Integer maxNesting;
+
+    @Option(names = "--max-plan-length", paramLabel = "N", description = "Planner bound on plan length (default 8).")
+    Integer maxPlanLength;
+
+    @Option(names = "--max-states", paramLabel = "N", description = "Planner bound on states generated (default 20000).")
+    Integer maxStates;
+
+    @Option(names = "--planner-timeout-ms", paramLabel = "MS", description = "Planner bound on time per call (default 2000).")
+    Long plannerTimeout;
+
+    @Option(names = "--script-timeout-ms", paramLabel = "MS", description = "Time budget of one script call (default 2000).")
+    Long scriptTimeout;
+
+    @Option(names = {"-v", "--verbose"}, description = "Also trace every condition evaluated and every decomposition.")
+    boolean verbose;
+
+    @Override
+    public Integer call() {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        LoadResult loaded = new ModelValidation().validate(models);
+        if (!loaded.ok()) {
+            DiagnosticPrinter.printText(loaded.diagnostics(), err);
+            return ExitCodes.BAD_INPUT;
+        }
+        Scenario scenario;
+        try {
+            scenario = scenario(loaded);
+        } catch (ScenarioException e) {
+            err.println(e.getMessage());
+            return ExitCodes.BAD_INPUT;
+        } catch (IllegalArgumentException e) {
+            err.println("reknit run: " + e.getMessage());
+            return ExitCodes.BAD_INPUT;
+        }
+        if (scenario == null) {
+            err.println("reknit run: say which task to run: --goal TASK, or a --scenario file with a \"goal\"");
+            return ExitCodes.BAD_INPUT;
+        }
+        List<String> problems = checkScenario(scenario, loaded);
+        if (!problems.isEmpty()) {
+            problems.forEach(err::println);
+            return ExitCodes.BAD_INPUT;
+        }
+        RunOptions options;
+        try {
+            options = options(scenario);
+        } catch (IllegalArgumentException e) {
+            err.println("reknit run: " + e.getMessage());
+            return ExitCodes.BAD_INPUT;
+        }
+        try (Session session = Session.open(loaded, scenario, options)) {
+            if (!json) session.subscribe(new TextTrace(out, verbose, session::tree));
+            RunReport report = session.run();
+            if (json) {
+                out.println(toJson(report));
+            } else {
+                out.println();
+                out.print(session.tree());
+                out.println();
+                out.println("outcome: " + report.outcome() + (report.reason() == null ? "" : " - " + report.reason()));
+                out.println("executed: " + String.join(", ", report.executed()));
+                long repaired = report.breakdowns().stream().filter(RunReport.BreakdownReport::repaired).count();
+                out.println("breakdowns: " + report.breakdowns().size() + ", repaired: " + repaired);
+            }
+            return report.achieved() ? ExitCodes.OK : ExitCodes.GOAL_NOT_ACHIEVED;
+        } catch (RunSetupException e) {
+            err.println(e.getMessage());
+            return ExitCodes.BAD_INPUT;
+        }
+    }
+
+    private Scenario scenario(LoadResult loaded) {
+        Scenario s = scenarioFile == null ? null : ScenarioParser.parse(scenarioFile);
+        if (s == null) return goal == null ? null : Scenario.forGoal(goal);
+        if (goal != null) {
+            s = new Scenario(s.fileName(), goal, s.goalLocation(), s.inputs(), s.inputLocations(), s.events(), s.repair(),
+                    s.trustScripts());
+        }
+        return s;
+    }
+
+    private static List<String> checkScenario(Scenario scenario, LoadResult loaded) {
+        List<String> ids = new java.util.ArrayList<>();
+        java.util.Set<String> known = new java.util.HashSet<>();
+        for (TaskClass t : loaded.modelSet().tasks()) {
+            ids.add(t.id());
+            known.add(t.id());
+            known.add(t.ref().qualified());
+        }
+        try (ScriptRuntime runtime = new GraalScriptRuntime(ScriptPolicy.sandboxed())) {
+            return ScenarioChecker.check(scenario, known::contains, ids, runtime);
+        }
+    }
+
+    private RunOptions options(Scenario scenario) {
+        RepairSettings s = scenario.repair();
+        RepairSettings merged = new RepairSettings(s.enabled() && !noRepair,
+                maxRepairs != null ? maxRepairs : s.maxRepairs(),
+                maxNesting != null ? maxNesting : s.maxDepth(),
+                maxPlanLength != null ? maxPlanLength : s.maxPlanLength(),
+                maxStates != null ? maxStates : s.maxStates(),
+                plannerTimeout != null ? plannerTimeout : s.plannerTimeoutMillis());
+        RunOptions o = RunOptions.defaults().withTrust(trustScripts).withRepair(merged);
+        if (scriptTimeout != null) {
+            if (scriptTimeout < 1) throw new IllegalArgumentException("--script-timeout-ms must be at least 1");
+            o = o.withScriptTimeout(Duration.ofMillis(scriptTimeout));
+        }
+        return o;
+    }
+
+    static String toJson(RunReport report) {
+        try {
+            return JSON.writeValueAsString(report);
+        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
+            throw new IllegalStateException("the report could not be written as JSON", e);
+        }
+    }
+}
