@@ -1,6 +1,7 @@
 package org.reknit.cli;
 
 import java.util.ArrayList;
+import java.util.Comparator;
 import java.util.List;
 import java.util.Optional;
 import java.util.regex.Matcher;
@@ -34,7 +35,12 @@ public final class ScriptSyntaxCheck {
     /** Syntax errors in all sources of the models, in model order. */
     public List<Diagnostic> check(List<TaskModel> models) {
         found.clear();
-        for (TaskModel m : models) model(m);
+        for (TaskModel m : models) {
+            int from = found.size();
+            model(m);
+            found.subList(from, found.size()).sort(Comparator.comparingInt((Diagnostic d) -> d.location().line())
+                    .thenComparingInt(d -> d.location().column()));
+        }
         return List.copyOf(found);
     }
 

@@ -45,8 +45,8 @@ final class MeaningCheck {
         for (TaskModel m : models) {
             TaskModel earlier = byUri.putIfAbsent(m.about(), m);
             if (earlier != null) {
-                diagnostics.error(new SourceLocation(m.file(), 1, 1), "model '" + m.about()
-                        + "' is already loaded from " + earlier.file() + "; each model may be loaded once");
+                diagnostics.warning(new SourceLocation(m.file(), 1, 1), "model '" + m.about()
+                        + "' is also loaded from " + earlier.file() + "; tasks of the same id in the later file replace the earlier ones");
             }
         }
         for (TaskModel m : models) {

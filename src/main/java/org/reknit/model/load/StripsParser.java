@@ -45,19 +45,12 @@ final class StripsParser {
 
     private Literal literal() throws StripsSyntaxException {
         skipSpace();
-        int start = pos;
         String word = peekWord();
         if ("not".equals(word)) {
             pos += 3;
             skipSpace();
-            if (!atEnd() && isNameStart(text.charAt(pos))) {
-                return new Literal(false, atom());
-            }
-            if (atEnd() || text.charAt(pos) == ',') {
-                pos = start; // "not" alone is an atom named not
-            } else {
-                throw error("expected an atom after 'not'");
-            }
+            if (atEnd() || !isNameStart(text.charAt(pos))) throw error("expected an atom after 'not'");
+            return new Literal(false, atom());
         }
         return new Literal(true, atom());
     }
