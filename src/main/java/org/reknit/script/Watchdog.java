@@ -7,11 +7,13 @@ import org.graalvm.polyglot.Context;
 import org.graalvm.polyglot.PolyglotException;
 
 /**
- * Stops a script that runs past its budget. The calling thread only publishes a deadline and a ticket
- * (a volatile write and a compare-and-set per call, no hand-off); one daemon thread polls them every
- * few milliseconds and interrupts the context when a deadline has passed. The ticket makes the race
- * "call ends while the watchdog fires" harmless: whoever wins the compare-and-set decides the outcome,
- * and the caller waits for an interrupt in flight before it starts the next call.
+ * Stops a script that runs past its budget. The calling thread only publishes a ticket per call (a
+ * release store) and takes it back with one compare-and-set: no clock read, no hand-off, no allocation.
+ * One daemon thread polls the ticket every few milliseconds with its own clock; a ticket it has seen
+ * running for a whole budget is claimed and its context interrupted. So a call is stopped after between
+ * one budget and one budget plus a tick. The compare-and-set makes the race "call ends while the
+ * watchdog fires" harmless: whoever wins decides, and the caller waits for an interrupt in flight
+ * before it starts the next call, so an interrupt never lands on a later call.
  */
 final class Watchdog implements AutoCloseable {
     private static final long IDLE = 0;
@@ -22,7 +24,6 @@ final class Watchdog implements AutoCloseable {
     private final long budgetNanos;
     private final long tickMillis;
     private final AtomicLong running = new AtomicLong(IDLE);
-    private volatile long deadline;
     private volatile boolean closed;
     private long nextTicket = 1;
     private final Thread thread;
@@ -39,8 +40,7 @@ final class Watchdog implements AutoCloseable {
     /** Starts the clock for one call; returns the ticket to give back to {@link #finish}. */
     long start() {
         long ticket = nextTicket++;
-        deadline = System.nanoTime() + budgetNanos;
-        running.set(ticket);
+        running.setRelease(ticket);
         return ticket;
     }
 
@@ -56,16 +56,25 @@ final class Watchdog implements AutoCloseable {
     }
 
     private void watch() {
+        long seen = IDLE;
+        long seenSince = 0;
         while (!closed) {
             try {
                 Thread.sleep(tickMillis);
             } catch (InterruptedException e) {
                 return;
             }
-            long ticket = running.get();
-            if (ticket > 0 && System.nanoTime() - deadline > 0 && running.compareAndSet(ticket, INTERRUPTING)) {
+            long ticket = running.getAcquire();
+            long now = System.nanoTime();
+            if (ticket <= 0) {
+                seen = IDLE;
+            } else if (ticket != seen) {
+                seen = ticket;
+                seenSince = now;
+            } else if (now - seenSince >= budgetNanos && running.compareAndSet(ticket, INTERRUPTING)) {
                 interruptUntilStopped();
                 running.set(IDLE);
+                seen = IDLE;
             }
         }
     }
