@@ -6,10 +6,8 @@ import java.util.function.Supplier;
 public final class TrialRunners {
     private TrialRunners() { }
 
-    /** Runners on the real pipeline, one per thread. */
+    /** Runners on the real pipeline, one per thread (each keeps its own warm planner). */
     public static Supplier<TrialRunner> pipeline() {
-        return () -> {
-            throw new UnsupportedOperationException("repair layer not wired yet");
-        };
+        return PipelineTrialRunner::new;
     }
 }

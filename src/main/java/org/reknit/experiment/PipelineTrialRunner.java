@@ -1,0 +1,45 @@
+package org.reknit.experiment;
+
+import org.reknit.api.RepairSettings;
+import org.reknit.api.RunOptions;
+import org.reknit.api.RunReport;
+import org.reknit.api.RunSetupException;
+import org.reknit.api.Scenario;
+import org.reknit.api.ScenarioParser;
+import org.reknit.api.Session;
+import org.reknit.model.load.LoadResult;
+import org.reknit.model.load.ModelLoader;
+import org.reknit.repair.RepairAttempt;
+import org.reknit.symbolic.PrologStripsPlanner;
+
+/**
+ * Runs a trial exactly as {@code reknit run} would: the generated XML through the loader, the scenario
+ * through the parser, a {@link Session} with repair on and the planner asked about every candidate (for
+ * the candidate solve rate). The planner stays warm across the trials of one runner.
+ */
+final class PipelineTrialRunner implements TrialRunner {
+    private final PrologStripsPlanner planner = new PrologStripsPlanner();
+
+    @Override
+    public TrialOutcome run(GeneratedTrial trial, ExperimentBounds bounds) {
+        LoadResult loaded = new ModelLoader().loadString(trial.name() + ".xml", trial.modelXml());
+        if (!loaded.ok()) return TrialOutcome.failed("the generated model does not load: " + loaded.errors().get(0));
+        Scenario scenario = ScenarioParser.parse(trial.name() + ".scenario.json", trial.scenarioJson());
+        RepairSettings repair = new RepairSettings(true, bounds.maxRepairs(), scenario.repair().maxDepth(),
+                bounds.maxPlanLength(), bounds.maxStates(), bounds.plannerTimeoutMillis());
+        RunOptions options = RunOptions.defaults().withRepair(repair).withSolveEveryCandidate(true);
+        try (Session session = Session.open(loaded, scenario, options, planner)) {
+            RunReport report = session.run();
+            if (session.repairs().isEmpty()) {
+                return new TrialOutcome(TrialBreakdown.NONE, false, report.achieved(), 0, 0, null, 0, 0, 0, null);
+            }
+            RepairAttempt first = session.repairs().get(0);
+            TrialBreakdown kind = TrialBreakdown.fromLabel(first.breakdown().kind().label());
+            return new TrialOutcome(kind, first.repaired(), report.achieved(), first.candidates(), first.candidatesSolved(),
+                    first.used() == null ? null : first.used().distance(), first.plan().size(), first.superseded().size(),
+                    first.micros() / 1000.0, null);
+        } catch (RunSetupException e) {
+            return TrialOutcome.failed(e.getMessage());
+        }
+    }
+}
