@@ -11,6 +11,8 @@ import java.io.StringWriter;
 import java.util.ArrayList;
 import java.util.Iterator;
 import java.util.List;
+import java.util.concurrent.Callable;
+import picocli.CommandLine;
 import org.junit.jupiter.api.Test;
 
 /** Runs {@code reknit validate} in-process and checks exit codes and output. */
@@ -107,6 +109,27 @@ class ValidateCommandTest {
         assertTrue(help.out().contains("validate"), help.out());
         assertEquals(0, reknit("--version").exit());
         assertEquals(0, reknit("validate", "--help").exit());
+    }
+
+    @Test
+    void anUnexpectedExceptionIsADefectWithExitThreeAndNoStackTrace() {
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        CommandLine cl = Main.commandLine(new PrintWriter(out), new PrintWriter(err));
+        cl.addSubcommand("boom", new CommandLine(new Boom()));
+        int code = cl.execute("boom");
+        assertEquals(3, code);
+        assertTrue(err.toString().contains("internal error"), err.toString());
+        assertTrue(err.toString().contains("kaboom"), err.toString());
+        assertFalse(err.toString().contains("\tat "), err.toString());
+    }
+
+    @CommandLine.Command(name = "boom")
+    static final class Boom implements Callable<Integer> {
+        @Override
+        public Integer call() {
+            throw new IllegalStateException("kaboom");
+        }
     }
 
     @Test

@@ -72,6 +72,11 @@ final class DocumentReader {
         }
     }
 
+    /** The namespace of the root element, once read. */
+    String namespace() {
+        return ns;
+    }
+
     static XMLInputFactory factory() {
         XMLInputFactory f = XMLInputFactory.newFactory();
         f.setProperty(XMLInputFactory.SUPPORT_DTD, false);

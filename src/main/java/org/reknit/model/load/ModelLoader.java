@@ -68,9 +68,10 @@ public final class ModelLoader {
     private LoadResult loadSources(List<Source> sources, Diagnostics diagnostics) {
         List<TaskModel> models = new ArrayList<>();
         for (Source s : sources) {
-            TaskModel model = new DocumentReader(s.name, diagnostics, limits).read(s.content, s.properties);
+            DocumentReader reader = new DocumentReader(s.name, diagnostics, limits);
+            TaskModel model = reader.read(s.content, s.properties);
             if (model == null) continue; // not a task model at all: a schema check would only repeat that
-            SchemaCheck.check(s.name, s.content, diagnostics);
+            SchemaCheck.check(s.name, s.content, reader.namespace(), diagnostics);
             models.add(model);
         }
         List<TaskModel> resolved = TaskRefResolver.resolve(models, diagnostics);

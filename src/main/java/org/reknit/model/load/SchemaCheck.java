@@ -30,12 +30,12 @@ final class SchemaCheck {
     private SchemaCheck() {
     }
 
-    static void check(String file, byte[] content, Diagnostics diagnostics) {
+    static void check(String file, byte[] content, String namespace, Diagnostics diagnostics) {
         Validator validator = SCHEMA.newValidator();
         try {
             validator.setProperty(XMLConstants.ACCESS_EXTERNAL_DTD, "");
             validator.setProperty(XMLConstants.ACCESS_EXTERNAL_SCHEMA, "");
-            validator.setErrorHandler(new Collector(file, diagnostics));
+            validator.setErrorHandler(new Collector(file, Namespaces.CEA_2018.equals(namespace), diagnostics));
             validator.validate(secureSource(content, file));
         } catch (SAXParseException e) {
             // already reported through the handler; the validator stops at fatal errors
@@ -73,15 +73,15 @@ final class SchemaCheck {
         }
     }
 
-    private record Collector(String file, Diagnostics diagnostics) implements ErrorHandler {
+    private record Collector(String file, boolean standard, Diagnostics diagnostics) implements ErrorHandler {
         @Override
         public void warning(SAXParseException e) {
-            diagnostics.warning(at(e), SchemaMessages.plain(e.getMessage()));
+            diagnostics.warning(at(e), SchemaMessages.plain(e.getMessage(), standard));
         }
 
         @Override
         public void error(SAXParseException e) {
-            diagnostics.error(at(e), SchemaMessages.plain(e.getMessage()));
+            diagnostics.error(at(e), SchemaMessages.plain(e.getMessage(), standard));
         }
 
         @Override

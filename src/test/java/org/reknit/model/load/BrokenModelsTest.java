@@ -49,6 +49,11 @@ class BrokenModelsTest {
             unknown-object-type.xml     | 4 | fluent open(D:Portal) uses type Portal, but no <s:object> or <s:objects>
             bad-rules.xml               | 5 | <s:rules> cannot be read: the last rule does not end with '.'
             doctype-entity-expansion.xml| 7 | a DOCTYPE declaration is not allowed
+            doctype-external-entity.xml | 2 | a DOCTYPE declaration is not allowed
+            extension-feature-in-standard.xml | 3 | makes the slot type optional
+            extension-feature-in-standard.xml | 4 | a <binding> directly inside <task> needs Disco's extension namespace
+            empty.xml                   | 1 | not well-formed XML: Premature end of file
+            not-a-task-model.xml        | 1 | the root element is <html>, but a task model starts with <taskModel>
             """)
     void brokenModelGivesLocatedError(String file, int line, String fragment) {
         LoadResult r = load(file);
