@@ -96,7 +96,7 @@ class PddlExporterTest {
     void positiveOnlyCompilesNegationsIntoComplements() {
         PddlExporter positive = PddlExporter.positiveOnly();
         String domain = positive.domain(Problems.door());
-        assertFalse(domain.contains("(not (locked"), domain.contains("negative") ? domain : "");
+        assertFalse(domain.contains(":negative-preconditions"), domain);
         assertTrue(domain.contains(":precondition (and (not-locked ?d) (not-open ?d))"), domain);
         assertTrue(domain.contains(":effect (and (not (locked ?d)) (not-locked ?d))"), domain);
         String problem = positive.problem(Problems.door());
