@@ -40,7 +40,7 @@ public final class ScenarioChecker {
             if (event.after() != null) {
                 checkTask(event.after(), event.targetLocation(), what + ": \"after\"", taskExists, knownTaskIds, problems);
             }
-            runtime.syntaxError(event.script(), ScriptMode.PROGRAM).ifPresent(e ->
+            runtime.globalSyntaxError(event.script()).ifPresent(e ->
                     problems.add(event.scriptLocation() + ": " + what + ": the script does not compile: " + e));
         }
         return problems;

@@ -296,6 +296,21 @@ public final class GraalScriptRuntime implements ScriptRuntime {
     }
 
     @Override
+    public Optional<String> globalSyntaxError(String program) {
+        requireOpen();
+        String name = "syntax-check";
+        try {
+            context.parse(Source.newBuilder("js", program, name).buildLiteral());
+            return Optional.empty();
+        } catch (PolyglotException e) {
+            if (!e.isSyntaxError()) {
+                throw e;
+            }
+            return Optional.of(FailureTranslator.syntaxMessage(e, name, lineCount(program)));
+        }
+    }
+
+    @Override
     public Object newObject() {
         requireOpen();
         return helpers.newObject.execute();

@@ -29,6 +29,14 @@ public interface ScriptRuntime extends AutoCloseable {
     /** A problem in the syntax of a source, without running it: "line N: message", or empty. */
     Optional<String> syntaxError(String source, ScriptMode mode);
 
+    /**
+     * As {@link #syntaxError} for a program that {@link #runGlobal} will run: unlike a compiled program,
+     * which is a function body, it may not {@code return}.
+     */
+    default Optional<String> globalSyntaxError(String program) {
+        return syntaxError(program, ScriptMode.PROGRAM);
+    }
+
     /** A new empty JS object, e.g. a task instance's {@code $this}. */
     Object newObject();
 

@@ -75,6 +75,14 @@ class ScenarioCheckerTest {
     }
 
     @Test
+    void anEventScriptIsCheckedAsTheGlobalProgramItRunsAs() {
+        List<String> problems = check("{\"goal\": \"Transport\",\n \"events\": [{\"atStep\": 1, \"script\": \"return 1;\"}]}");
+        assertEquals(1, problems.size(), problems.toString());
+        assertTrue(problems.get(0).startsWith("s.json:2:37: event \"event 1\": the script does not compile: line 1: "),
+                problems.get(0));
+    }
+
+    @Test
     void checkingRunsNoScript() {
         js.runGlobal("var fired = false;", "init");
         assertEquals(List.of(), check("{\"goal\": \"Transport\", \"events\": [{\"atStep\": 1, \"script\": \"fired = true;\"}]}"));

@@ -121,6 +121,16 @@ class GraalScriptRuntimeTest {
     }
 
     @Test
+    void aGlobalProgramMayNotReturn() {
+        assertEquals(Optional.empty(), js.syntaxError("x = 1;\nreturn 2;", ScriptMode.PROGRAM));
+        Optional<String> error = js.globalSyntaxError("x = 1;\nreturn 2;");
+        assertTrue(error.isPresent() && error.get().startsWith("line 2: "), error.toString());
+        assertEquals(Optional.empty(), js.globalSyntaxError("var y = 1; function f() { return y; }"));
+        ScriptFailure f = assertThrows(ScriptFailure.class, () -> js.runGlobal("x = 1;\nreturn 2;", "event"));
+        assertEquals(ScriptFailure.Reason.SYNTAX, f.reason());
+    }
+
+    @Test
     void aThrowSaysWhatAndWhereAndTheRuntimeGoesOn() {
         CompiledScript c = js.compile("var a = 1;\nnull.x;", ScriptMode.PROGRAM, List.of(), "grounding");
         ScriptFailure f = assertThrows(ScriptFailure.class, () -> js.call(c));
