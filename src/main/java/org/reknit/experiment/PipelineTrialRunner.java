@@ -18,10 +18,11 @@ import org.reknit.symbolic.PrologStripsPlanner;
  * the candidate solve rate). The planner stays warm across the trials of one runner.
  */
 final class PipelineTrialRunner implements TrialRunner {
-    private final PrologStripsPlanner planner = new PrologStripsPlanner();
+    private final MemoizingPlanner planner = new MemoizingPlanner(new PrologStripsPlanner());
 
     @Override
     public TrialOutcome run(GeneratedTrial trial, ExperimentBounds bounds) {
+        planner.forget();
         LoadResult loaded = new ModelLoader().loadString(trial.name() + ".xml", trial.modelXml());
         if (!loaded.ok()) return TrialOutcome.failed("the generated model does not load: " + loaded.errors().get(0));
         Scenario scenario = ScenarioParser.parse(trial.name() + ".scenario.json", trial.scenarioJson());
