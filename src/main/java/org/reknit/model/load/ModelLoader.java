@@ -46,6 +46,10 @@ public final class ModelLoader {
         return loadSources(sources, diagnostics);
     }
 
+    public LoadResult load(Path... files) {
+        return load(List.of(files));
+    }
+
     public LoadResult loadString(String fileName, String xml) {
         return loadStrings(List.of(new AbstractMap.SimpleEntry<>(fileName, xml)));
     }

@@ -11,6 +11,7 @@ import org.reknit.model.Atom;
 import org.reknit.model.Condition;
 import org.reknit.model.Literal;
 import org.reknit.model.Recipe;
+import org.reknit.model.Slot;
 import org.reknit.model.SymbolicCondition;
 import org.reknit.model.TaskClass;
 import org.reknit.model.TaskModel;
@@ -27,6 +28,8 @@ final class SymbolicCheck {
     private final Diagnostics diagnostics;
     private final Map<String, World.Fluent> fluents = new LinkedHashMap<>();
     private final Set<String> derived = new LinkedHashSet<>();
+    private final Set<String> objectTypes = new HashSet<>();
+    private final Set<String> warnedSlots = new HashSet<>();
     private boolean anyWorld;
 
     SymbolicCheck(List<TaskModel> models, Diagnostics diagnostics) {
@@ -64,6 +67,7 @@ final class SymbolicCheck {
         Set<String> types = new HashSet<>();
         w.objects().forEach(o -> types.add(o.type()));
         w.objectGroups().forEach(g -> types.add(g.type()));
+        objectTypes.addAll(types);
         Set<String> objectNames = new HashSet<>();
         for (World.ObjectDecl o : w.objects()) {
             if (!o.name().isEmpty() && !objectNames.add(o.name())) {
@@ -116,9 +120,15 @@ final class SymbolicCheck {
                         + ", which rules derive; derived predicates are not effects, so this task cannot be an operator");
             }
             for (Term t : a.args()) {
-                if (t instanceof Term.SlotRef ref && owner.slot(ref.slot()) == null) {
+                if (!(t instanceof Term.SlotRef ref)) continue;
+                Slot slot = owner.slot(ref.slot());
+                if (slot == null) {
                     diagnostics.error(s.location(), "s:strips uses ?" + ref.slot() + ", but task '" + owner.id()
                             + "' has no slot '" + ref.slot() + "'");
+                } else if (anyWorld && slot.type() != null && !objectTypes.contains(slot.type())
+                        && warnedSlots.add(owner.ref().qualified() + "?" + slot.name())) {
+                    diagnostics.warning(s.location(), "?" + slot.name() + " of task '" + owner.id() + "' has type " + slot.type()
+                            + ", but no <s:object> or <s:objects> has that type, so the planner has no argument for it");
                 }
             }
         }

@@ -77,6 +77,15 @@ class BrokenModelsTest {
     }
 
     @Test
+    void aSlotTypeWithoutObjectsIsAWarning() {
+        LoadResult r = load("slot-type-without-objects.xml");
+        assertTrue(r.ok(), () -> r.diagnostics().toString());
+        assertEquals(1, r.warnings().size(), () -> r.diagnostics().toString());
+        assertEquals(8, r.warnings().get(0).location().line());
+        assertTrue(r.warnings().get(0).message().contains("?door of task 'Open' has type Gate"), r.warnings().get(0).message());
+    }
+
+    @Test
     void everyProblemIsReportedNotJustTheFirst() {
         LoadResult r = load("many-problems.xml");
         List<Integer> lines = r.errors().stream().map(d -> d.location().line()).toList();
