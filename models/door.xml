@@ -86,7 +86,7 @@
   <task id="Walkthrough">
     <input name="door" type="Door"/>
     <precondition s:strips="open(?door)">$this.door.open</precondition>
-    <postcondition s:strips="at(robot, room2)">world.robot.room === world.rooms.room2</postcondition>
+    <postcondition s:strips="at(robot, room2), not at(robot, room1)">world.robot.room === world.rooms.room2</postcondition>
     <script>world.robot.room = world.rooms.room2;</script>
   </task>
 

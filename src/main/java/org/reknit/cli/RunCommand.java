@@ -23,6 +23,8 @@ import org.reknit.model.load.LoadResult;
 import org.reknit.script.GraalScriptRuntime;
 import org.reknit.script.ScriptPolicy;
 import org.reknit.script.ScriptRuntime;
+import org.reknit.symbolic.Planner;
+import org.reknit.symbolic.PrologStripsPlanner;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -76,6 +78,10 @@ public final class RunCommand implements Callable<Integer> {
     @Option(names = "--script-timeout-ms", paramLabel = "MS", description = "Time budget of one script call (default 2000).")
     Long scriptTimeout;
 
+    @Option(names = "--export-pddl", paramLabel = "DIR",
+            description = "Write each problem put to the planner as PDDL (call-NNN.domain.pddl, call-NNN.problem.pddl) into DIR.")
+    Path exportPddl;
+
     @Option(names = {"-v", "--verbose"}, description = "Also trace every condition evaluated and every decomposition.")
     boolean verbose;
 
@@ -114,7 +120,16 @@ public final class RunCommand implements Callable<Integer> {
             err.println("reknit run: " + e.getMessage());
             return ExitCodes.BAD_INPUT;
         }
-        try (Session session = Session.open(loaded, scenario, options)) {
+        Planner planner = new PrologStripsPlanner();
+        if (exportPddl != null) {
+            try {
+                planner = new PddlExportingPlanner(planner, exportPddl, err);
+            } catch (java.io.IOException e) {
+                err.println("reknit run: cannot write PDDL into " + exportPddl + ": " + e.getMessage());
+                return ExitCodes.BAD_INPUT;
+            }
+        }
+        try (Session session = Session.open(loaded, scenario, options, planner)) {
             if (!json) session.subscribe(new TextTrace(out, verbose, session::tree));
             RunReport report = session.run();
             if (json) {
