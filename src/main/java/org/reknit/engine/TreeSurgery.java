@@ -45,11 +45,10 @@ public final class TreeSurgery {
                 if (!c.letsSuccessorsGo() && !c.retried) supersede(c, repairNumber);
             }
         }
-        if (target.occurred) {
-            // It ran and failed; it now resumes with the plan as its steps.
-            target.occurred = false;
-            target.resumedByRepair = true;
-        }
+        // It resumes with the plan as its steps, whether it had run (and failed) or not: either way it is
+        // under way now, so its precondition is not checked again (the plan replaces it).
+        target.occurred = false;
+        target.resumedByRepair = true;
         target.success = null;
         target.complete = false;
         target.forget(Condition.Kind.POSTCONDITION);

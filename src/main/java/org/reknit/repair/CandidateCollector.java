@@ -22,9 +22,10 @@ import org.reknit.script.Truth;
 /**
  * Collects the candidate goals of a breakdown over the whole tree and orders them (the contract, section 6,
  * lines 2-3): by distance from the broken node in the undirected tree; ties go to the condition that broke,
- * then preconditions before applicability before postconditions, then depth-first, left-to-right order.
- * Tasks not yet expanded contribute through the recipes they could take, to a bounded depth; a task already
- * on the expansion path is not expanded again, so recursive models are safe.
+ * then preconditions before applicability before postconditions, then the order in which one depth-first,
+ * left-to-right walk meets their tasks. Tasks not yet expanded contribute through the recipes they could
+ * take (not those already tried or seen inapplicable), to a bounded depth; a task already on the expansion
+ * path is not expanded again, so recursive models are safe.
  */
 final class CandidateCollector {
     private final ModelSet models;
@@ -36,94 +37,105 @@ final class CandidateCollector {
     }
 
     List<Candidate> collect(Node goal, Breakdown breakdown) {
-        Map<Node, Integer> upFromBroken = new HashMap<>();
-        int d = 0;
-        for (Node n = breakdown.node(); n != null; n = n.parent()) upFromBroken.put(n, d++);
-        List<Candidate> out = new ArrayList<>();
-        int[] walk = {0};
-        visit(goal, breakdown, upFromBroken, out, walk);
-        out.sort(Comparator.comparingInt(Candidate::distance)
+        Walk w = new Walk(breakdown);
+        for (Node n = breakdown.node(); n != null; n = n.parent()) w.upFromBroken.put(n, w.upFromBroken.size());
+        visit(goal, w);
+        w.out.sort(Comparator.comparingInt(Candidate::distance)
                 .thenComparing(c -> !c.broken())
                 .thenComparingInt(Candidate::kindRank)
                 .thenComparingDouble(Candidate::walkOrder));
-        return out;
+        return w.out;
     }
 
-    private void visit(Node n, Breakdown b, Map<Node, Integer> up, List<Candidate> out, int[] walk) {
-        int order = walk[0]++;
-        boolean isBroken = n == b.node();
+    /** The state of one collection: the breakdown, distances up from it, the walk counter and the result. */
+    private static final class Walk {
+        final Breakdown breakdown;
+        final Map<Node, Integer> upFromBroken = new HashMap<>();
+        final List<Candidate> out = new ArrayList<>();
+        int order;
+
+        Walk(Breakdown breakdown) {
+            this.breakdown = breakdown;
+        }
+    }
+
+    private void visit(Node n, Walk w) {
+        boolean isBroken = n == w.breakdown.node();
+        // A finished task (done, superseded, retried...) has nothing left to plan for, except the broken one.
         if (n.isFinished() && !isBroken) return;
-        int distance = distance(n, up);
+        int order = w.order++;
+        int distance = distance(n, w.upFromBroken);
         TaskClass t = n.task();
+        BreakdownKind broke = isBroken ? w.breakdown.kind() : null;
         Condition pre = t.precondition();
-        if (pre != null && pre.symbolic() != null && n.evaluated(Condition.Kind.PRECONDITION) != Truth.TRUE) {
-            out.add(new Candidate(Condition.Kind.PRECONDITION, n, List.of(), t, null, pre.symbolic(), distance,
-                    isBroken && b.kind() == BreakdownKind.PRECONDITION, order));
+        if (hasTwin(pre) && n.evaluated(Condition.Kind.PRECONDITION) != Truth.TRUE) {
+            w.out.add(new Candidate(Condition.Kind.PRECONDITION, n, List.of(), t, null, pre.symbolic(), distance,
+                    broke == BreakdownKind.PRECONDITION, order));
         }
         List<Recipe> recipes = models.recipesFor(t.ref());
         if (n.decomposition() == null && !recipes.isEmpty()) {
             if (allRecipesFalse(n, recipes)) {
                 for (Recipe r : recipes) {
-                    Condition app = r.applicable();
-                    if (app == null || app.symbolic() == null) continue;
-                    out.add(new Candidate(Condition.Kind.APPLICABILITY, n, List.of(), t, r, app.symbolic(), distance,
-                            isBroken && b.kind() == BreakdownKind.APPLICABILITY, order));
+                    if (!hasTwin(r.applicable())) continue;
+                    w.out.add(new Candidate(Condition.Kind.APPLICABILITY, n, List.of(), t, r, r.applicable().symbolic(),
+                            distance, broke == BreakdownKind.APPLICABILITY, order));
                 }
             }
             Set<TaskRef> onPath = new HashSet<>();
             onPath.add(t.ref());
-            expand(n, t, new ArrayList<>(), onPath, distance, order, out);
+            expand(n, t, takeable(n, recipes), new ArrayList<>(), onPath, distance, w);
         }
         Condition post = t.postcondition();
-        if (post != null && post.symbolic() != null && n.evaluated(Condition.Kind.POSTCONDITION) != Truth.TRUE) {
-            out.add(new Candidate(Condition.Kind.POSTCONDITION, n, List.of(), t, null, post.symbolic(), distance,
-                    isBroken && b.kind() == BreakdownKind.POSTCONDITION, order));
+        if (hasTwin(post) && n.evaluated(Condition.Kind.POSTCONDITION) != Truth.TRUE) {
+            w.out.add(new Candidate(Condition.Kind.POSTCONDITION, n, List.of(), t, null, post.symbolic(), distance,
+                    broke == BreakdownKind.POSTCONDITION, order));
         }
-        for (Node c : n.children()) visit(c, b, up, out, walk);
-        // Steps kept from recipes abandoned by a retry are history, not candidates.
+        // Steps kept from recipes abandoned by a retry are history (not children), so they are not candidates.
+        for (Node c : n.children()) visit(c, w);
     }
 
-    private void expand(Node owner, TaskClass task, List<Candidate.Hop> path, Set<TaskRef> onPath, int distance,
-                        int order, List<Candidate> out) {
+    /** The steps of the recipes a task could still take, as if expanded; each step is one walk position. */
+    private void expand(Node owner, TaskClass task, List<Recipe> recipes, List<Candidate.Hop> path,
+                        Set<TaskRef> onPath, int distance, Walk w) {
         if (path.size() >= expansionDepth) return;
-        List<Recipe> recipes = models.recipesFor(task.ref());
-        for (int ri = 0; ri < recipes.size(); ri++) {
-            Recipe r = recipes.get(ri);
-            for (int si = 0; si < r.steps().size(); si++) {
-                Step s = r.steps().get(si);
+        for (Recipe r : recipes) {
+            for (Step s : r.steps()) {
                 TaskClass st = s.task() == null ? null : models.task(s.task());
                 if (st == null) continue;
                 List<Candidate.Hop> here = new ArrayList<>(path);
                 here.add(new Candidate.Hop(r, s));
                 int dist = distance + here.size();
-                double walkOrder = order + fraction(here, ri, si);
+                int order = w.order++;
                 Condition pre = st.precondition();
-                if (pre != null && pre.symbolic() != null) {
-                    out.add(new Candidate(Condition.Kind.PRECONDITION, owner, here, st, null, pre.symbolic(), dist, false, walkOrder));
+                if (hasTwin(pre)) {
+                    w.out.add(new Candidate(Condition.Kind.PRECONDITION, owner, here, st, null, pre.symbolic(), dist, false, order));
                 }
-                if (!onPath.contains(st.ref()) && !models.recipesFor(st.ref()).isEmpty()) {
-                    onPath.add(st.ref());
-                    expand(owner, st, here, onPath, distance, order, out);
+                List<Recipe> inner = models.recipesFor(st.ref());
+                if (!inner.isEmpty() && onPath.add(st.ref())) {
+                    expand(owner, st, inner, here, onPath, distance, w);
                     onPath.remove(st.ref());
                 }
                 Condition post = st.postcondition();
-                if (post != null && post.symbolic() != null) {
-                    out.add(new Candidate(Condition.Kind.POSTCONDITION, owner, here, st, null, post.symbolic(), dist, false,
-                            walkOrder + 1e-9));
+                if (hasTwin(post)) {
+                    w.out.add(new Candidate(Condition.Kind.POSTCONDITION, owner, here, st, null, post.symbolic(), dist, false, order));
                 }
             }
         }
     }
 
-    /** Keeps candidates inside an unexpanded node in depth-first order, after the node, before its next sibling. */
-    private static double fraction(List<Candidate.Hop> path, int ri, int si) {
-        double f = 0;
-        double scale = 0.5;
-        for (int i = 0; i < path.size(); i++) {
-            scale /= 64;
-            f += scale * (1 + (i == path.size() - 1 ? ri * 8 + si : 0));
+    /** Recipes the node has neither tried nor seen evaluate to false: the ones it could take. */
+    private static List<Recipe> takeable(Node n, List<Recipe> recipes) {
+        List<Recipe> out = new ArrayList<>();
+        Set<Recipe> tried = n.triedRecipes();
+        for (Recipe r : recipes) {
+            if (tried.contains(r) || n.applicability().get(r) == Truth.FALSE) continue;
+            out.add(r);
         }
-        return f;
+        return out;
+    }
+
+    private static boolean hasTwin(Condition c) {
+        return c != null && c.symbolic() != null;
     }
 
     private static boolean allRecipesFalse(Node n, List<Recipe> recipes) {
@@ -134,6 +146,7 @@ final class CandidateCollector {
         return true;
     }
 
+    /** Shortest path in the undirected tree: up from {@code n} to the first ancestor of the broken node, then down. */
     private static int distance(Node n, Map<Node, Integer> upFromBroken) {
         int down = 0;
         for (Node a = n; a != null; a = a.parent()) {

@@ -75,17 +75,18 @@ public final class Repairer {
         long start = System.nanoTime();
         int number = attempts.size() + 1;
         Node broken = b.node();
+        int nesting = nesting(broken);
         events.emit(new RepairEvents.RepairStarted(number, b.kind().label(), broken.path(), broken.taskId(),
-                broken.repairDepth() + 1));
+                nesting + 1));
         if (!options.enabled()) return fail(number, b, "repair is switched off", List.of(), 0, start);
         if (world == null) return fail(number, b, "the model has no symbolic layer (<s:world>), so nothing can be planned",
                 List.of(), 0, start);
         if (repairsDone >= options.maxRepairs()) {
             return fail(number, b, "the run already made " + repairsDone + " repairs, the most allowed (maxRepairs)", List.of(), 0, start);
         }
-        if (broken.repairDepth() >= options.maxNesting()) {
-            return fail(number, b, "the broken step was spliced by a repair nested " + broken.repairDepth()
-                    + " deep, the most allowed (maxNesting)", List.of(), 0, start);
+        if (nesting >= options.maxNesting()) {
+            return fail(number, b, "the broken step belongs to a repair nested " + nesting
+                    + " deep, the most allowed (maxNesting; repair.maxDepth in a scenario)", List.of(), 0, start);
         }
         WorldSnapshot snapshot = reader.read();
         events.emit(new RepairEvents.StateRead(number, snapshot.state().atoms().stream().map(GroundAtom::toString).toList(),
@@ -113,7 +114,7 @@ public final class Repairer {
         }
         repairsDone++;
         List<PlannedStep> steps = steps(chosen.result().plan(), snapshot);
-        Splicer.Result r = splicer.splice(engine.goal(), broken, chosen.candidate(), steps, number, broken.repairDepth() + 1);
+        Splicer.Result r = splicer.splice(engine.goal(), broken, chosen.candidate(), steps, number, nesting + 1);
         events.emit(new RepairEvents.Spliced(number, chosen.candidate().kindLabel(), r.target().taskId(), r.target().path(),
                 chosen.result().plan().stream().map(GroundAction::toString).toList(), r.placement(),
                 r.superseded().stream().map(Node::path).toList()));
@@ -122,6 +123,16 @@ public final class Repairer {
                 (System.nanoTime() - start) / 1000);
         attempts.add(a);
         return a;
+    }
+
+    /**
+     * How deep in repairs the broken node is: the deepest repair step at or above it. A node below an abstract
+     * repair step came from that step's recipe, so it counts as that repair's, or nesting would be unbounded.
+     */
+    static int nesting(Node n) {
+        int deepest = 0;
+        for (Node a = n; a != null; a = a.parent()) deepest = Math.max(deepest, a.repairDepth());
+        return deepest;
     }
 
     private PlannerCall plan(int number, Candidate c, WorldSnapshot snapshot, PlanningProblem base, Node broken) {
