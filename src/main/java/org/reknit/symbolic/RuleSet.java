@@ -131,7 +131,7 @@ final class RuleSet {
     }
 
     static Struct fluentCall(Struct atom, Term state) {
-        return new Struct("rk_fluent", state, atom);
+        return new Struct(atom.isGround() ? "rk_holds" : "rk_fluent", state, atom);
     }
 
     /** The rules rewritten to thread the state; {@code fluents} tell fluent tests from builtins. */

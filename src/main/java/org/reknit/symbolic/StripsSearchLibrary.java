@@ -30,6 +30,7 @@ public final class StripsSearchLibrary extends Library {
     private transient long deadlineNanos;
     private transient volatile Stop stop = Stop.NONE;
     private transient Struct[] atomTerms;
+    private transient List<Term> nextLayer = new ArrayList<>();
 
     @Override
     public String getName() {
@@ -47,6 +48,7 @@ public final class StripsSearchLibrary extends Library {
         deadlineNanos = newDeadlineNanos;
         stop = Stop.NONE;
         atomTerms = new Struct[newTask.atoms().size()];
+        nextLayer = new ArrayList<>();
         add(newTask.initial(), -1, -1);
     }
 
@@ -56,6 +58,7 @@ public final class StripsSearchLibrary extends Library {
         visited = new HashMap<>();
         task = null;
         atomTerms = null;
+        nextLayer = new ArrayList<>();
     }
 
     void stopForTime() {
@@ -131,7 +134,15 @@ public final class StripsSearchLibrary extends Library {
             stop = Stop.TIME;
             return unify(next, new Struct("stop"));
         }
-        return unify(next, new Int(add(successor, from, index)));
+        Int handle = new Int(add(successor, from, index));
+        nextLayer.add(handle);
+        return unify(next, handle);
+    }
+
+    public boolean rk_take_layer_1(Term layer) {
+        Struct list = PrologTerms.list(nextLayer);
+        nextLayer = new ArrayList<>();
+        return unify(layer, list);
     }
 
     public boolean rk_holds_2(Term s, Term atom) {

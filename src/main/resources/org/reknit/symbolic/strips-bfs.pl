@@ -2,8 +2,8 @@
 %
 % States live in the Java library StripsSearchLibrary and are named here by integer handles. The
 % library does what tuProlog is slow at: the visited set (a hash of the canonical state), the
-% applicability index over ground actions, successor construction and the bounds. This theory owns
-% the search control, the goal test and the derived predicates.
+% applicability index over ground actions, successor construction, the next layer and the bounds.
+% This theory owns the search control, the goal test and the derived predicates.
 %
 % Per problem, Java adds:
 %   goal(S)            the goal literals, with the state threaded into every fluent test;
@@ -14,56 +14,75 @@
 %   rk_initial(S)           handle of the initial state
 %   rk_applicable(S, As)    ground actions applicable in S on fluents alone, in problem order;
 %                           an element d(I) still needs derived_pre(I, S)
-%   rk_next(S, I, S2)       S2 = result of action I in S if that state is new; fails on a duplicate;
-%                           S2 = stop when a bound (states or time) was reached
+%   rk_next(S, I, S2)       S2 = result of action I in S if that state is new (it joins the next
+%                           layer); fails on a duplicate; S2 = stop once a bound (states, time) is hit
+%   rk_take_layer(L)        L = the states generated since the last call, in generation order
 %   rk_holds(S, A)          ground fluent A is true in S
 %   rk_atoms(S, A, L)       L = the true atoms of S with A's predicate (for non-ground tests)
+%
+% tuProlog runs findall/3, member/2, ->/2 and ;/2 as Prolog code and is slow at them, so the loops
+% below are deterministic recursions over lists with first-argument indexing and cuts.
 
 rk_fluent(S, A) :- ground(A), !, rk_holds(S, A).
 rk_fluent(S, A) :- rk_atoms(S, A, L), member(A, L).
 
-% plan_bfs(+MaxLength, -Result): Result is found(S), exhausted, length_limit, stopped or error(E).
+% plan_bfs(+MaxLength, -Result): found(S), exhausted, length_limit, stopped or error(E).
 plan_bfs(Max, Result) :-
+    catch(search(Max, Found), Error, true),
+    outcome(Error, Found, Result).
+
+% (tuProlog 3.3 keeps bindings made before a throw, so the result is bound only after catch/3.)
+outcome(Error, _, error(Error)) :- nonvar(Error), !.
+outcome(_, Result, Result).
+
+search(Max, Result) :-
     rk_initial(S0),
-    (   goal(S0)
-    ->  Result = found(S0)
-    ;   layers([S0], 0, Max, Result)
-    ).
+    start(S0, Max, Result).
+
+start(S0, _, found(S0)) :- goal(S0), !.
+start(S0, Max, Result) :- layers([S0], 0, Max, Result).
 
 layers([], _, _, exhausted) :- !.
 layers(_, Depth, Max, length_limit) :- Depth >= Max, !.
 layers(Layer, Depth, Max, Result) :-
-    catch(expand_layer(Layer, Next), Thrown, true),
-    (   var(Thrown)
-    ->  after_layer(next(Next), Depth, Max, Result)
-    ;   after_layer(Thrown, Depth, Max, Result)
-    ).
-% (tuProlog 3.3 keeps bindings made before a throw and does not resolve builtins in a recovery
-% goal, so the outcome is bound only after catch/3 returns.)
+    expand_all(Layer, Outcome),
+    after_layer(Outcome, Depth, Max, Result).
 
 after_layer(found(S), _, _, found(S)) :- !.
 after_layer(stopped, _, _, stopped) :- !.
-after_layer(next(Next), Depth, Max, Result) :- !,
+after_layer(open, Depth, Max, Result) :-
+    rk_take_layer(Next),
     Depth1 is Depth + 1,
     layers(Next, Depth1, Max, Result).
-% anything else thrown (say, an arithmetic error in a rule) is reported, not swallowed
-after_layer(Error, _, _, error(Error)).
 
 % The goal is tested when a state is generated: the first goal state met in a layer, in problem
 % order, ends the search, so the plan is a shortest one and always the same one.
-expand_layer(Layer, Next) :-
-    findall(S2, (member(S, Layer), successor(S, S2)), Next).
-
-successor(S, S2) :-
+expand_all([], open).
+expand_all([S|Ss], Outcome) :-
     rk_applicable(S, Actions),
-    member(A, Actions),
+    try_all(Actions, S, First),
+    more_states(First, Ss, Outcome).
+
+more_states(open, Ss, Outcome) :- !, expand_all(Ss, Outcome).
+more_states(Outcome, _, Outcome).
+
+try_all([], _, open).
+try_all([A|As], S, Outcome) :-
+    try_one(A, S, First),
+    more_actions(First, As, S, Outcome).
+
+more_actions(open, As, S, Outcome) :- !, try_all(As, S, Outcome).
+more_actions(Outcome, _, _, Outcome).
+
+try_one(A, S, Outcome) :-
     admissible(A, S, I),
-    rk_next(S, I, S2),
-    judge(S2).
+    rk_next(S, I, S2), !,
+    judge(S2, Outcome).
+try_one(_, _, open).
 
 admissible(d(I), S, I) :- !, derived_pre(I, S).
 admissible(I, _, I).
 
-judge(stop) :- !, throw(stopped).
-judge(S) :- goal(S), !, throw(found(S)).
-judge(_).
+judge(stop, stopped) :- !.
+judge(S, found(S)) :- goal(S), !.
+judge(_, open).
