@@ -77,11 +77,13 @@ final class ModelXmlWriter {
         out.append('>').append(escape(js(procedural))).append("</").append(element).append(">\n");
     }
 
+    /**
+     * A loop rather than an object literal: a literal with tens of thousands of properties takes the
+     * JavaScript engine seconds to parse, longer than the script time bound.
+     */
     private void initScript() {
-        String facts = java.util.stream.IntStream.range(0, tree.factCount())
-                .mapToObj(f -> SyntheticTree.fact(f) + ": " + tree.initiallyTrue(f))
-                .collect(Collectors.joining(", "));
-        out.append("<script init=\"true\">var world = {").append(facts).append("};</script>\n");
+        out.append("<script init=\"true\">var world = {}; for (var i = 0; i &lt; ").append(tree.factCount())
+                .append("; i++) { world['f' + i] = i &lt; ").append(tree.initialFacts).append("; }</script>\n");
     }
 
     static String js(int[] facts) {

@@ -8,6 +8,7 @@ import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.function.Supplier;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.reknit.cli.ExperimentCommand;
@@ -47,7 +48,10 @@ class ExperimentCommandTest {
 
     @Test
     void withoutTheRepairLayerItSaysSoAndExits3(@TempDir Path dir) {
-        int code = run(new ExperimentCommand(TrialRunners::pipeline, () -> Progress.NONE),
+        Supplier<TrialRunner> unwired = () -> {
+            throw new UnsupportedOperationException("repair layer not wired yet");
+        };
+        int code = run(new ExperimentCommand(() -> unwired, () -> Progress.NONE),
                 "--trials", "1", "--out", dir.toString());
         assertEquals(3, code);
         assertTrue(err.toString().contains("repair layer not wired yet"), err.toString());

@@ -70,7 +70,9 @@ class ExperimentTest {
 
     @Test
     void aRunnerThatCannotBeCreatedStopsTheExperiment() {
-        Experiment experiment = new Experiment(config(3, 2, null), TrialRunners.pipeline(), Progress.NONE);
+        Experiment experiment = new Experiment(config(3, 2, null), () -> {
+            throw new UnsupportedOperationException("repair layer not wired yet");
+        }, Progress.NONE);
         UnsupportedOperationException e = assertThrows(UnsupportedOperationException.class, experiment::run);
         assertEquals("repair layer not wired yet", e.getMessage());
     }
