@@ -153,22 +153,29 @@ final class MeaningCheck {
                 Step step = steps.get(b.target());
                 if (step == null) {
                     diagnostics.error(b.location(), "binding " + b.slotExpression() + " names step '" + b.target()
-                            + "', but <subtasks id=\"" + r.id() + "\"> has no such step (steps: " + String.join(", ", steps.keySet()) + ")");
+                            + "', but <subtasks id=\"" + r.id() + "\"> has no such step (steps: " + String.join(", ", steps.keySet()) + ")"
+                            + Suggestions.didYouMean(b.target(), steps.keySet()));
                     continue;
                 }
                 target = step.task() == null ? null : set.task(step.task());
             }
             if (target != null && target.slot(b.targetSlot()) == null && !BINDABLE_PREDEFINED.contains(b.targetSlot())) {
                 diagnostics.error(b.location(), "binding " + b.slotExpression() + ": task '" + target.id()
-                        + "' has no slot '" + b.targetSlot() + "'" + slotList(target));
+                        + "' has no slot '" + b.targetSlot() + "'" + slotList(target)
+                        + Suggestions.didYouMean(b.targetSlot(), slotNames(target)));
             }
         }
     }
 
-    private static String slotList(TaskClass t) {
+    private static List<String> slotNames(TaskClass t) {
         List<String> names = new ArrayList<>();
         t.inputs().forEach(s -> names.add(s.name()));
         t.outputs().forEach(s -> names.add(s.name()));
+        return names;
+    }
+
+    private static String slotList(TaskClass t) {
+        List<String> names = slotNames(t);
         return names.isEmpty() ? " (it has no slots)" : " (its slots: " + String.join(", ", names) + ")";
     }
 
@@ -201,7 +208,8 @@ final class MeaningCheck {
                     + " first, e.g. reknit validate THAT.xml THIS.xml");
         } else {
             diagnostics.error(at, what + " task '" + ref.id() + "', which model '" + ref.modelUri() + "' ("
-                    + model.file() + ") does not define");
+                    + model.file() + ") does not define"
+                    + Suggestions.didYouMean(ref.id(), model.tasks().stream().map(TaskClass::id).toList()));
         }
         return null;
     }
