@@ -133,8 +133,28 @@ final class DocumentReader {
     private boolean nextChild() throws FatalModelProblem {
         while (true) {
             int e = in.next();
-            if (e == XMLStreamConstants.START_ELEMENT) return true;
+            if (e == XMLStreamConstants.START_ELEMENT) {
+                checkSymbolicAttributes();
+                return true;
+            }
             if (e == XMLStreamConstants.END_ELEMENT) return false;
+        }
+    }
+
+    /** The schema accepts any foreign attribute, so a misplaced or misspelt s:strips would pass unnoticed. */
+    private void checkSymbolicAttributes() {
+        XMLStreamReader r = in.reader();
+        boolean condition = ns.equals(r.getNamespaceURI())
+                && List.of("precondition", "postcondition", "applicable").contains(r.getLocalName());
+        for (int i = 0; i < r.getAttributeCount(); i++) {
+            if (!Namespaces.SYMBOLIC.equals(r.getAttributeNamespace(i))) continue;
+            String name = r.getAttributeLocalName(i);
+            if (condition && name.equals("strips")) continue;
+            String what = "strips".equals(name)
+                    ? "s:strips is only read on <precondition>, <postcondition> and <applicable>, not on <" + r.getLocalName() + ">"
+                    : "unknown symbolic attribute s:" + name + " on <" + r.getLocalName() + ">"
+                            + (condition ? Suggestions.didYouMean(name, List.of("strips")) : "") + "; it is ignored";
+            diagnostics.warning(in.here(), what);
         }
     }
 

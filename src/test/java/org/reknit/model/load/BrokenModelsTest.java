@@ -86,6 +86,19 @@ class BrokenModelsTest {
     }
 
     @Test
+    void misplacedOrMisspeltStripsIsAWarning() {
+        LoadResult r = load("misplaced-strips.xml");
+        assertTrue(r.ok(), () -> r.diagnostics().toString());
+        List<Diagnostic> w = r.warnings();
+        assertEquals(2, w.size(), w::toString);
+        assertEquals(6, w.get(0).location().line());
+        assertTrue(w.get(0).message().contains("s:strips is only read on <precondition>"), w.get(0).message());
+        assertEquals(8, w.get(1).location().line());
+        assertTrue(w.get(1).message().contains("unknown symbolic attribute s:strip on <postcondition> (did you mean 'strips'?)"),
+                w.get(1).message());
+    }
+
+    @Test
     void everyProblemIsReportedNotJustTheFirst() {
         LoadResult r = load("many-problems.xml");
         List<Integer> lines = r.errors().stream().map(d -> d.location().line()).toList();
