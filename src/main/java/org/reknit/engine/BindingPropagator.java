@@ -31,6 +31,8 @@ final class BindingPropagator {
     private final ScriptRuntime runtime;
     private final EventStream events;
     private final Map<Binding, Prepared> prepared = new IdentityHashMap<>();
+    /** A binding that throws would throw on every propagation; it is reported once per owner node. */
+    private final Map<Node, java.util.Set<Binding>> reported = new java.util.WeakHashMap<>();
 
     BindingPropagator(ScriptRuntime runtime, EventStream events) {
         this.runtime = runtime;
@@ -73,15 +75,17 @@ final class BindingPropagator {
             boolean changed = false;
             for (Binding b : recipe.bindings()) {
                 Node target = resolve(parent, b.target());
-                if (target == null || target.occurred || target.retried) continue;
+                if (target == null || target.retried) continue;
                 Prepared p = prepare(b, parameters);
                 if (p.failure != null) continue;
                 if (p.identity != null) {
                     Node source = resolve(parent, p.identity.target());
-                    if (source == null) continue;
+                    if (source == null || source.retried) continue;
                     Object value = runtime.get(source.self(), p.identity.slot());
                     Object current = runtime.get(target.self(), b.targetSlot());
+                    // An occurred target is frozen, but its inputs may still flow up (a user's done with values).
                     if (!runtime.isUndefined(value)) {
+                        if (target.occurred) continue;
                         if (runtime.isUndefined(current)) {
                             runtime.put(target.self(), b.targetSlot(), value);
                             changed = true;
@@ -93,10 +97,13 @@ final class BindingPropagator {
                     } else if (!runtime.isUndefined(current) && !source.occurred
                             && isInput(target.task(), b.targetSlot()) && isInput(source.task(), p.identity.slot())) {
                         runtime.put(source.self(), p.identity.slot(), current);
+                        // A retry clears the goal inputs its decomposition set (§1.9, step 2).
+                        if (source == parent) parent.setUpward.add(p.identity.slot());
                         changed = true;
                     }
                     continue;
                 }
+                if (target.occurred) continue;
                 if (!runtime.isUndefined(runtime.get(target.self(), b.targetSlot()))) continue;
                 if (!dependenciesDefined(p, parent, d)) continue;
                 Object value = evaluate(parent, b, p, arguments(parent, d, recipe));
@@ -114,8 +121,10 @@ final class BindingPropagator {
         try {
             return runtime.call(p.script, args);
         } catch (ScriptFailure f) {
-            events.emit(new EngineEvents.ScriptError(owner.path(), owner.taskId(),
-                    "binding " + b.slotExpression() + " (" + b.location() + ")", f.getMessage()));
+            if (reported.computeIfAbsent(owner, k -> new java.util.HashSet<>()).add(b)) {
+                events.emit(new EngineEvents.ScriptError(owner.path(), owner.taskId(),
+                        "binding " + b.slotExpression() + " (" + b.location() + ")", f.getMessage()));
+            }
             return null;
         }
     }
@@ -167,7 +176,12 @@ final class BindingPropagator {
         } else {
             List<Ref> deps = new ArrayList<>();
             Matcher m = REFERENCE.matcher(b.value());
-            while (m.find()) deps.add(new Ref(m.group(1), m.group(2)));
+            // The bound slot itself is no dependency: that is how defaults are written ($x.y == undefined ? 5 : undefined).
+            Ref self = new Ref(b.target(), b.targetSlot());
+            while (m.find()) {
+                Ref r = new Ref(m.group(1), m.group(2));
+                if (!r.equals(self)) deps.add(r);
+            }
             p.dependencies = deps;
             try {
                 p.script = runtime.compile(b.value().strip(), ScriptMode.EXPRESSION, parameters,

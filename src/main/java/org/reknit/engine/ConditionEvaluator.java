@@ -31,11 +31,19 @@ final class ConditionEvaluator {
 
     private final ScriptRuntime runtime;
     private final EventStream events;
+    private final ModelProperties properties;
     private final Map<Condition, Prepared> prepared = new IdentityHashMap<>();
+    private int evaluations;
 
-    ConditionEvaluator(ScriptRuntime runtime, EventStream events) {
+    ConditionEvaluator(ScriptRuntime runtime, EventStream events, ModelProperties properties) {
         this.runtime = runtime;
         this.events = events;
+        this.properties = properties;
+    }
+
+    /** How many conditions actually ran as JavaScript (strict skips and unknown-without-script excluded). */
+    int evaluations() {
+        return evaluations;
     }
 
     private static final class Prepared {
@@ -67,6 +75,7 @@ final class ConditionEvaluator {
             strictSkip = true;
         } else {
             try {
+                evaluations++;
                 value = runtime.condition(p.script, node.self());
             } catch (ScriptFailure f) {
                 if (f.reason() == ScriptFailure.Reason.TIMEOUT) p.timedOut = true;
@@ -110,7 +119,9 @@ final class ConditionEvaluator {
             String origin = condition.location() + ": " + label(condition.kind()) + " of " + task.id();
             try {
                 CompiledScript script = runtime.compile(condition.script().strip(), ScriptMode.EXPRESSION, THIS_ONLY, origin);
-                p = new Prepared(script, strictSlots(task, condition.script()), null);
+                // Task@strict=false turns CETask's strict rule off for that task's conditions.
+                boolean strict = !Boolean.FALSE.equals(properties.flag(task.id() + "@strict"));
+                p = new Prepared(script, strict ? strictSlots(task, condition.script()) : List.of(), null);
             } catch (ScriptFailure f) {
                 p = new Prepared(null, List.of(), f.getMessage());
             }

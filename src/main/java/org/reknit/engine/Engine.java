@@ -38,6 +38,10 @@ public final class Engine {
     private final ConditionEvaluator conditions;
     private final BindingPropagator bindings;
     private final GroundingScripts groundingScripts;
+    private final ModelProperties properties;
+    private final RecipeChooser recipes;
+    /** A breakdown found while the host drove the engine ({@link #done}); the next step reports it. */
+    private Breakdown pending;
     private EngineHooks hooks = EngineHooks.NONE;
     private final Node agenda;
     private Node goal;
@@ -51,7 +55,9 @@ public final class Engine {
         this.runtime = runtime;
         this.events = events;
         this.options = options;
-        this.conditions = new ConditionEvaluator(runtime, events);
+        this.properties = new ModelProperties(models);
+        this.conditions = new ConditionEvaluator(runtime, events, properties);
+        this.recipes = new RecipeChooser(conditions, properties);
         this.bindings = new BindingPropagator(runtime, events);
         this.groundingScripts = new GroundingScripts(models, options);
         this.agenda = new Node(serials++, AGENDA_TASK, null, null, null, runtime.newObject(), false);
@@ -68,11 +74,27 @@ public final class Engine {
 
     public void setHooks(EngineHooks hooks) { this.hooks = hooks == null ? EngineHooks.NONE : hooks; }
 
-    /** Runs every model's init scripts, in load order, in the global scope. */
+    /**
+     * Runs every model's init scripts, in load order, in the global scope. With Disco's built-in model loaded,
+     * its init script (which needs Disco's Java classes) is replaced by {@link DiscoBuiltins#PRELUDE}.
+     * A failing init script throws its {@link ScriptFailure}: CETask refuses to load such a model.
+     */
     public void runInitScripts() {
-        for (TaskModel m : models.models()) {
-            for (Script s : m.initScripts()) runtime.runGlobal(s.text(), s.location() + ": init script");
+        for (Script s : initScripts()) runtime.runGlobal(s.text(), s.location() + ": init script");
+    }
+
+    /** The init scripts {@link #runInitScripts()} runs, in order; a host that runs them itself should use these. */
+    public List<Script> initScripts() {
+        List<Script> out = new ArrayList<>();
+        if (DiscoBuiltins.loaded(models)) {
+            out.add(new Script(DiscoBuiltins.PRELUDE, true, List.of(), List.of(), null, null, null,
+                    new SourceLocation("reknit:disco-builtins", 1, 1)));
         }
+        for (TaskModel m : models.models()) {
+            if (DiscoBuiltins.isDisco(m)) continue;
+            out.addAll(m.initScripts());
+        }
+        return out;
     }
 
     /** Makes {@code task} the goal; {@code inputs} are JS values for its slots. */
@@ -94,6 +116,9 @@ public final class Engine {
 
     public int primitivesRun() { return primitivesRun; }
 
+    /** How many conditions ran as JavaScript so far (the benchmark divides time by it). */
+    public int conditionsEvaluated() { return conditions.evaluations(); }
+
     public TreeSurgery surgery() { return new TreeSurgery(this); }
 
     // ---------------------------------------------------------------- stepping
@@ -101,6 +126,12 @@ public final class Engine {
     /** Does the next thing: runs one primitive, or makes one change to the tree, or says why it cannot. */
     public StepResult step() {
         if (goal == null) throw new IllegalStateException("no goal: call start() first");
+        if (pending != null) {
+            Breakdown b = pending;
+            pending = null;
+            events.emit(new EngineEvents.BreakdownDetected(b.kind().label(), b.node().path(), b.node().taskId(), b.detail()));
+            return new StepResult.BrokeDown(b);
+        }
         if (goal.isFinished()) return new StepResult.Finished(goal.status().isDone());
         if (++steps > options.maxSteps()) return new StepResult.StepLimit(options.maxSteps());
         Found found = visitAgenda();
@@ -143,26 +174,37 @@ public final class Engine {
     /** Depth first, left to right: the first thing to do at or below {@code n}, which is not finished. */
     private Found visit(Node n) {
         bindings.applyTaskBindings(n);
-        if (!n.isStarted()) {
-            if (!n.beforeFired) {
-                n.beforeFired = true;
-                hooks.before(n);
-            }
-            Condition post = n.task().postcondition();
-            if (post != null && post.sufficient() && conditions.evaluate(n, post, null) == Truth.TRUE) {
-                n.success = Boolean.TRUE;
-                n.complete = true;
-                finished(n, "its sufficient postcondition already holds");
-                return new Found.Progress("fortuitous success of " + n.path());
-            }
-            if (conditions.evaluate(n, n.task().precondition(), null) == Truth.FALSE) {
-                return new Found.Stuck(new Breakdown(BreakdownKind.PRECONDITION, n,
-                        "the precondition of " + n.taskId() + " is false"));
-            }
+        boolean started = n.isStarted();
+        if (!started && !n.beforeFired) {
+            n.beforeFired = true;
+            hooks.before(n);
+        }
+        // A sufficient postcondition that holds makes a plan not live, started or not (§1.4, DEF's FF).
+        Condition post = n.task().postcondition();
+        if (post != null && post.sufficient() && conditions.evaluate(n, post, null) == Truth.TRUE) {
+            n.success = Boolean.TRUE;
+            n.complete = true;
+            finished(n, "its sufficient postcondition already holds");
+            return new Found.Progress("fortuitous success of " + n.path());
+        }
+        // The precondition is only checked before the start (§1.3).
+        if (!started && conditions.evaluate(n, n.task().precondition(), null) == Truth.FALSE) {
+            return new Found.Stuck(new Breakdown(BreakdownKind.PRECONDITION, n,
+                    "the precondition of " + n.taskId() + " is false"));
         }
         if (n.decomposition == null) {
             List<Recipe> recipes = models.recipesFor(n.task().ref());
-            if (recipes.isEmpty()) return primitive(n);
+            if (recipes.isEmpty()) {
+                String procedural = properties.get(n.taskId() + "@decomposition");
+                if (procedural != null) {
+                    return new Found.Wait(n, n.taskId() + " is decomposed by the @decomposition script '" + procedural
+                            + "', which needs Disco's Java plan API; Reknit does not run it");
+                }
+                if (Boolean.FALSE.equals(properties.flag(n.taskId() + "@primitive"))) {
+                    return new Found.Wait(n, n.taskId() + " is not primitive (@primitive=false) but has no recipe");
+                }
+                return primitive(n);
+            }
             return decompose(n, recipes);
         }
         return visitChildren(n);
@@ -172,6 +214,9 @@ public final class Engine {
         Object external = runtime.get(n.self(), "external");
         if (runtime.isUndefined(external) ? false : Boolean.TRUE.equals(runtime.toJava(external))) {
             return new Found.Wait(n, n.taskId() + " is for the user to do (external = true)");
+        }
+        if (Boolean.FALSE.equals(properties.flag(n.taskId() + "@authorized"))) {
+            return new Found.Wait(n, n.taskId() + " is not authorized for the system (@authorized=false)");
         }
         for (Slot s : n.task().inputs()) {
             if (optionalSlot(n.task(), s.name())) continue;
@@ -183,32 +228,19 @@ public final class Engine {
     }
 
     private boolean optionalSlot(TaskClass task, String slot) {
-        for (TaskModel m : models.models()) {
-            String v = m.properties().get(task.id() + "." + slot + "@optional");
-            if (v != null) return Boolean.parseBoolean(v.strip());
-        }
-        return false;
+        return Boolean.TRUE.equals(properties.flag(task.id() + "." + slot + "@optional"));
     }
 
     private Found decompose(Node n, List<Recipe> recipes) {
-        Recipe chosen = null;
-        Recipe unknown = null;
-        boolean any = false;
-        for (Recipe r : recipes) {
-            if (n.triedRecipes.contains(r)) continue;
-            any = true;
-            Truth t = conditions.evaluate(n, r.applicable(), r);
-            if (t == Truth.TRUE) {
-                chosen = r;
-                break;
-            }
-            if (t == Truth.UNKNOWN && unknown == null) unknown = r;
-        }
-        if (chosen == null) chosen = unknown;
+        RecipeChooser.Choice choice = this.recipes.choose(n, recipes);
+        Recipe chosen = choice.recipe();
         if (chosen == null) {
-            if (!any) {
+            if (!choice.anyUntried()) {
                 fail(n, "every recipe of " + n.taskId() + " was tried and failed");
                 return afterFailure(n, BreakdownKind.POSTCONDITION);
+            }
+            if (choice.onlyUnauthorized()) {
+                return new Found.Wait(n, "the recipes of " + n.taskId() + " left are not authorized (@authorized=false)");
             }
             n.inapplicable = true;
             return new Found.Stuck(new Breakdown(BreakdownKind.APPLICABILITY, n,
@@ -337,19 +369,15 @@ public final class Engine {
             ran = true;
             break;
         }
-        n.occurred = true;
+        if (!ran && DiscoBuiltins.evaluates(n.task())) {
+            scriptFailure = evalSlot(n);
+            ran = true;
+        }
+        occur(n);
         primitivesRun++;
         executed.add(n);
-        runtime.put(n.self(), "when", runtime.fromJava((double) System.currentTimeMillis()));
         events.emit(new EngineEvents.Executed(n.path(), n.taskId(), primitivesRun, n.isRepairStep(), ran));
-        Object success = runtime.get(n.self(), "success");
-        if (!runtime.isUndefined(success) && runtime.toJava(success) instanceof Boolean b) n.success = b;
-        if (scriptFailure != null) n.success = Boolean.FALSE;
-        Condition post = n.task().postcondition();
-        Truth value = conditions.evaluate(n, post, null);
-        if (value == Truth.FALSE) n.success = Boolean.FALSE;
-        else if (value == Truth.TRUE && n.success == null && post.sufficient()) n.success = Boolean.TRUE;
-        if (n.parent() != null) bindings.propagate(n.parent());
+        judge(n, scriptFailure != null);
         if (Boolean.FALSE.equals(n.success)) {
             finished(n, scriptFailure != null ? "its grounding script failed: " + scriptFailure : "its postcondition is false");
             Found f = afterFailure(n, BreakdownKind.POSTCONDITION);
@@ -363,6 +391,51 @@ public final class Engine {
         finished(n, null);
         hooks.after(n);
         return new StepResult.Executed(n);
+    }
+
+    /** Disco's Say.Eval: after the utterance, its {@code eval} slot is evaluated in the global scope. */
+    private String evalSlot(Node n) {
+        Object text = runtime.get(n.self(), "eval");
+        if (runtime.isUndefined(text) || !(runtime.toJava(text) instanceof String program)) return null;
+        try {
+            runtime.runGlobal(program, n.task().location() + ": eval slot of " + n.taskId());
+            return null;
+        } catch (ScriptFailure f) {
+            events.emit(new EngineEvents.ScriptError(n.path(), n.taskId(), "eval slot of " + n.taskId(), f.getMessage()));
+            return f.getMessage();
+        }
+    }
+
+    /** The node occurs: {@code when} is set, and skipped optional steps before it (or an ancestor) are passed. */
+    private void occur(Node n) {
+        n.occurred = true;
+        runtime.put(n.self(), "when", runtime.fromJava((double) System.currentTimeMillis()));
+        for (Node a = n; a != null; a = a.parent()) passUnstartedPredecessors(a);
+    }
+
+    /** §1.6: an optional step nobody started is passed once a successor starts; looked-through ones too. */
+    private static void passUnstartedPredecessors(Node n) {
+        for (Node p : n.predecessors) {
+            if (p.isOptionalStep() && !p.passed && !p.isStarted() && !p.isFinished()) {
+                p.passed = true;
+                passUnstartedPredecessors(p);
+            }
+        }
+    }
+
+    /**
+     * §1.4 after an occurrence: a {@code success} the script set is taken; a false postcondition wins over it;
+     * a true one decides only if it is sufficient; unknown changes nothing. Then bindings flow to the parent.
+     */
+    private void judge(Node n, boolean scriptFailed) {
+        Object success = runtime.get(n.self(), "success");
+        if (!runtime.isUndefined(success) && runtime.toJava(success) instanceof Boolean b) n.success = b;
+        if (scriptFailed) n.success = Boolean.FALSE;
+        Condition post = n.task().postcondition();
+        Truth value = conditions.evaluate(n, post, null);
+        if (value == Truth.FALSE) n.success = Boolean.FALSE;
+        else if (value == Truth.TRUE && n.success == null && post.sufficient()) n.success = Boolean.TRUE;
+        if (n.parent() != null) bindings.propagate(n.parent());
     }
 
     private boolean scriptDisabled(Node n, Script s) {
@@ -410,12 +483,7 @@ public final class Engine {
     }
 
     private boolean hasUntriedRecipe(Node a) {
-        for (Recipe r : models.recipesFor(a.task().ref())) {
-            if (a.triedRecipes.contains(r)) continue;
-            Truth t = conditions.evaluate(a, r.applicable(), r);
-            if (t != Truth.FALSE) return true;
-        }
-        return false;
+        return recipes.hasUntried(a, models.recipesFor(a.task().ref()));
     }
 
     private void retry(Node a) {
@@ -426,6 +494,8 @@ public final class Engine {
         a.complete = false;
         a.success = null;
         for (Slot out : a.task().outputs()) runtime.remove(a.self(), out.name());
+        for (String in : a.setUpward) runtime.remove(a.self(), in);
+        a.setUpward.clear();
         for (Node up = a.parent(); up != null; up = up.parent()) {
             if (Boolean.FALSE.equals(up.success)) {
                 up.success = null;
@@ -467,18 +537,15 @@ public final class Engine {
         Node n = findOpen(goal, taskId);
         if (n == null) return null;
         for (Map.Entry<String, Object> e : slots.entrySet()) runtime.put(n.self(), e.getKey(), e.getValue());
-        n.occurred = true;
+        occur(n);
         events.emit(new EngineEvents.DoneByOther(n.path(), n.taskId()));
-        Object success = runtime.get(n.self(), "success");
-        if (!runtime.isUndefined(success) && runtime.toJava(success) instanceof Boolean b) n.success = b;
-        Condition post = n.task().postcondition();
-        Truth value = conditions.evaluate(n, post, null);
-        if (value == Truth.FALSE) n.success = Boolean.FALSE;
-        else if (value == Truth.TRUE && n.success == null && post.sufficient()) n.success = Boolean.TRUE;
-        if (n.parent() != null) bindings.propagate(n.parent());
-        finished(n, null);
-        if (Boolean.FALSE.equals(n.success)) afterFailure(n, BreakdownKind.POSTCONDITION);
-        else hooks.after(n);
+        judge(n, false);
+        finished(n, Boolean.FALSE.equals(n.success) ? "its postcondition is false" : null);
+        if (Boolean.FALSE.equals(n.success)) {
+            if (afterFailure(n, BreakdownKind.POSTCONDITION) instanceof Found.Stuck s) pending = s.breakdown();
+        } else {
+            hooks.after(n);
+        }
         return n;
     }
 

@@ -36,6 +36,8 @@ public final class Node {
     boolean beforeFired;
     Decomposition decomposition;
     final Set<Recipe> triedRecipes = new HashSet<>();
+    /** Input slots of this node that its decomposition's input-to-input bindings set upward. */
+    final Set<String> setUpward = new java.util.LinkedHashSet<>();
     final List<Node> predecessors = new ArrayList<>();
     /** 0 for nodes of the model; n for a node spliced by a repair whose nesting is n. */
     int repairDepth;

@@ -2,12 +2,14 @@ package org.reknit.engine;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
+import org.junit.jupiter.api.Assumptions;
 import org.reknit.model.TaskClass;
 import org.reknit.model.load.LoadResult;
 import org.reknit.model.load.ModelLoader;
@@ -34,6 +36,59 @@ final class EngineFixture implements AutoCloseable {
 
     static EngineFixture ofXml(String xml) {
         return new EngineFixture(new ModelLoader().loadString("test.xml", xml), ScriptPolicy.sandboxed());
+    }
+
+    static EngineFixture ofXml(String name, String xml, ScriptPolicy policy) {
+        return new EngineFixture(new ModelLoader().loadString(name, xml), policy);
+    }
+
+    /** Corpus models, read in place; the test is skipped (not failed) when the shared corpus is absent. */
+    static EngineFixture corpus(ScriptPolicy policy, String... relative) {
+        return ofFiles(policy, corpusFiles(relative));
+    }
+
+    static Path[] corpusFiles(String... relative) {
+        Path root = Path.of("../shared/corpus/disco-models");
+        Assumptions.assumeTrue(Files.isDirectory(root), "the shared corpus " + root.toAbsolutePath() + " is absent");
+        Path[] files = new Path[relative.length];
+        for (int i = 0; i < relative.length; i++) files[i] = root.resolve(relative[i]);
+        return files;
+    }
+
+    /** The node at a path such as {@code A/b} (step names below the goal), or fails. */
+    Node node(String path) {
+        Node found = find(engine.goal(), path);
+        if (found == null) throw new AssertionError("no node " + path + " in\n" + TreePrinter.print(engine.goal()));
+        return found;
+    }
+
+    private static Node find(Node n, String path) {
+        if (n.path().equals(path)) return n;
+        for (Node c : n.children()) {
+            Node f = find(c, path);
+            if (f != null) return f;
+        }
+        return null;
+    }
+
+    /** A slot of a node as a Java value (String/Double/Boolean), or null when undefined or an object. */
+    Object slot(String path, String slot) {
+        return runtime.toJava(runtime.get(node(path).self(), slot));
+    }
+
+    boolean undefined(String path, String slot) {
+        return runtime.isUndefined(runtime.get(node(path).self(), slot));
+    }
+
+    /** The events of one type recorded so far. */
+    <T> List<T> events(Class<T> type) {
+        List<T> out = new ArrayList<>();
+        for (Object e : recorder.events()) if (type.isInstance(e)) out.add(type.cast(e));
+        return out;
+    }
+
+    String tree() {
+        return TreePrinter.print(engine.goal());
     }
 
     static EngineFixture ofFiles(ScriptPolicy policy, Path... files) {
