@@ -66,8 +66,9 @@ final class DocumentReader {
         } catch (FatalModelProblem p) {
             diagnostics.error(p.location(), p.getMessage());
             return null;
-        } catch (XMLStreamException e) {
-            diagnostics.error(new SourceLocation(file, 1, 1), "the file cannot be read as XML: " + XmlMessages.clean(e.getMessage()));
+        } catch (XMLStreamException | RuntimeException e) { // parsers throw unchecked exceptions on some garbage
+            diagnostics.error(in == null ? new SourceLocation(file, 1, 1) : in.here(),
+                    "the file cannot be read as XML: " + XmlMessages.clean(e.getMessage()));
             return null;
         }
     }

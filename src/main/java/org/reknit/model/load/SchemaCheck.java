@@ -39,7 +39,7 @@ final class SchemaCheck {
             validator.validate(secureSource(content, file));
         } catch (SAXParseException e) {
             // already reported through the handler; the validator stops at fatal errors
-        } catch (SAXException | IOException | ParserConfigurationException e) {
+        } catch (SAXException | IOException | ParserConfigurationException | RuntimeException e) {
             diagnostics.error(new SourceLocation(file, 0, 0), "the schema check could not run: " + XmlMessages.clean(e.getMessage()));
         }
     }
