@@ -240,7 +240,8 @@ public final class PddlExporter {
             b.append(String.join(" ", params)).append(")\n");
             List<String> pre = new ArrayList<>();
             for (Literal l : op.precondition()) pre.add(literal(l.positive(), l.atom()));
-            if (!pre.isEmpty()) b.append("    :precondition (and ").append(String.join(" ", pre)).append(")\n");
+            // always written, even empty: pyperplan's parser requires the keyword
+            b.append("    :precondition (and").append(pre.isEmpty() ? "" : " " + String.join(" ", pre)).append(")\n");
             b.append("    :effect (and");
             for (Atom a : op.addEffects()) {
                 b.append(' ').append(atom(a));

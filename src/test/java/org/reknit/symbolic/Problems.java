@@ -8,7 +8,7 @@ import java.util.Set;
 public final class Problems {
     private Problems() { }
 
-    static List<OperatorSchema> doorOperators() {
+    public static List<OperatorSchema> doorOperators() {
         return List.of(
                 Strips.op("unlock", "d:Door", "locked(?d)", "", "locked(?d)"),
                 Strips.op("open", "d:Door", "not locked(?d), not open(?d)", "open(?d)", ""));

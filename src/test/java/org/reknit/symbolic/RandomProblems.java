@@ -10,10 +10,10 @@ import org.reknit.model.Literal;
 import org.reknit.model.Term;
 
 /** Small random STRIPS problems over p/1, q/1, r/2 and s/0, with negative preconditions and goals. */
-final class RandomProblems {
+public final class RandomProblems {
     private RandomProblems() { }
 
-    static PlanningProblem generate(long seed) {
+    public static PlanningProblem generate(long seed) {
         Random rnd = new Random(seed);
         int objectCount = 1 + rnd.nextInt(3);
         List<String> objects = new ArrayList<>();
