@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.Callable;
+import java.util.concurrent.CompletableFuture;
 
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
@@ -89,6 +90,8 @@ public final class RunCommand implements Callable<Integer> {
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
+        // tuProlog's first engine takes a few hundred ms to start: start it on the other core while models load.
+        CompletableFuture<Planner> warmPlanner = CompletableFuture.supplyAsync(PrologStripsPlanner::new);
         LoadResult loaded = new ModelValidation().validate(models);
         if (!loaded.ok()) {
             DiagnosticPrinter.printText(loaded.diagnostics(), err);
@@ -120,7 +123,7 @@ public final class RunCommand implements Callable<Integer> {
             err.println("reknit run: " + e.getMessage());
             return ExitCodes.BAD_INPUT;
         }
-        Planner planner = new PrologStripsPlanner();
+        Planner planner = warmPlanner.join();
         if (exportPddl != null) {
             try {
                 planner = new PddlExportingPlanner(planner, exportPddl, err);
