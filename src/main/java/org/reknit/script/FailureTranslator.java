@@ -1,11 +1,14 @@
 package org.reknit.script;
 
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import org.graalvm.polyglot.PolyglotException;
 import org.graalvm.polyglot.SourceSection;
 import org.graalvm.polyglot.Value;
 
 /** Turns a polyglot exception into a {@link ScriptFailure} whose message a model author can act on. */
 final class FailureTranslator {
+    private static final Pattern LINE_AND_COLUMN = Pattern.compile("^(\\d+):\\d+\\s*");
     private static final String TRUST_HINT = "; run with --trust-scripts to allow Java and files";
 
     private final JsHelpers helpers;
@@ -62,11 +65,19 @@ final class FailureTranslator {
         if (first.startsWith("SyntaxError: ")) {
             first = first.substring("SyntaxError: ".length());
         }
-        if (first.startsWith(sourceName + ":")) {
-            first = first.substring(sourceName.length() + 1).replaceFirst("^\\d+:\\d+\\s*", "");
-        }
         SourceSection location = e.getSourceLocation();
         int line = location == null ? 1 : location.getStartLine();
+        if (first.startsWith(sourceName + ":")) {
+            String rest = first.substring(sourceName.length() + 1);
+            Matcher position = LINE_AND_COLUMN.matcher(rest);
+            if (position.find()) {
+                if (location == null) {
+                    line = Integer.parseInt(position.group(1));
+                }
+                rest = rest.substring(position.end());
+            }
+            first = rest;
+        }
         if (line > userLines) {
             // The parser stumbled on the wrapper's closing text: to the user, their script ended too soon.
             first = first.replaceFirst("but found .*$", "but the script ends");

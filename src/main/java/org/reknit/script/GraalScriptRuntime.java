@@ -144,21 +144,50 @@ public final class GraalScriptRuntime implements ScriptRuntime {
 
     private Value evaluateWrapper(FunctionKey key, String origin) {
         Source wrapper = Source.newBuilder("js", wrap(key.source(), key.mode(), key.parameters()), origin).buildLiteral();
+        int userLines = lineCount(key.source());
+        try {
+            context.parse(wrapper);
+        } catch (PolyglotException e) {
+            throw failures.translate(e, origin, origin, userLines);
+        }
+        bodyError(key.source(), key.mode(), key.parameters()).ifPresent(message -> {
+            throw new ScriptFailure(ScriptFailure.Reason.SYNTAX, origin, message);
+        });
         try {
             Value function = context.eval(wrapper);
             compilations++;
             return function;
         } catch (PolyglotException e) {
-            throw failures.translate(e, origin, origin, lineCount(key.source()));
+            throw failures.translate(e, origin, origin, userLines);
+        }
+    }
+
+    /**
+     * A source that parses inside the wrapper may still close it early and put code of its own after it
+     * ("1) }); doSomething(); ((function(){ (1"), which would run at compile time. The Function constructor
+     * parses a body on its own, so it refuses exactly those sources.
+     */
+    private Optional<String> bodyError(String source, ScriptMode mode, List<String> parameters) {
+        try {
+            helpers.functionOf.execute(String.join(",", parameters), body(source, mode));
+            return Optional.empty();
+        } catch (PolyglotException e) {
+            if (!e.isSyntaxError()) {
+                throw e;
+            }
+            return Optional.of(FailureTranslator.syntaxMessage(e, "<function>", lineCount(source)));
         }
     }
 
     /** The wrapper starts on the user's first line, so line numbers in errors are the user's. */
     static String wrap(String source, ScriptMode mode, List<String> parameters) {
-        String params = String.join(",", parameters);
+        return "(function(" + String.join(",", parameters) + "){" + body(source, mode) + "})";
+    }
+
+    private static String body(String source, ScriptMode mode) {
         return switch (mode) {
-            case EXPRESSION -> "(function(" + params + "){ return (" + withoutTrailingSemicolons(source) + "\n); })";
-            case PROGRAM -> "(function(" + params + "){ " + source + "\n})";
+            case EXPRESSION -> " return (" + withoutTrailingSemicolons(source) + "\n); ";
+            case PROGRAM -> " " + source + "\n";
         };
     }
 
@@ -286,13 +315,13 @@ public final class GraalScriptRuntime implements ScriptRuntime {
         Source wrapper = Source.newBuilder("js", wrap(source, mode, List.of()), name).buildLiteral();
         try {
             context.parse(wrapper);
-            return Optional.empty();
         } catch (PolyglotException e) {
             if (!e.isSyntaxError()) {
                 throw e;
             }
             return Optional.of(FailureTranslator.syntaxMessage(e, name, lineCount(source)));
         }
+        return bodyError(source, mode, List.of());
     }
 
     @Override

@@ -13,7 +13,8 @@ final class JsHelpers {
     private static final String SOURCE = """
             (function () {
               var ownKeys = Object.keys, isArray = Array.isArray, getProto = Object.getPrototypeOf,
-                  describe = Object.getOwnPropertyDescriptor, stringify = JSON.stringify, ErrorType = Error;
+                  describe = Object.getOwnPropertyDescriptor, stringify = JSON.stringify, ErrorType = Error,
+                  FunctionType = Function;
               var MAX_KEYS = 6, MAX_TEXT = 120;
               function nameOf(o) {
                 try {
@@ -63,6 +64,7 @@ final class JsHelpers {
                 isError: function (x) { return x instanceof ErrorType; },
                 keys: function (o) { return ownKeys(o); },
                 newObject: function () { return {}; },
+                functionOf: function (params, body) { return FunctionType(params, body); },
                 display: function (x) {
                   var s = show(x, 0);
                   return s.length > MAX_TEXT ? s.substring(0, MAX_TEXT - 3) + '...' : s;
@@ -78,6 +80,7 @@ final class JsHelpers {
     final Value keys;
     final Value display;
     final Value newObject;
+    final Value functionOf;
     final Value undefined;
 
     JsHelpers(Context context) {
@@ -89,6 +92,7 @@ final class JsHelpers {
         keys = helpers.getMember("keys");
         display = helpers.getMember("display");
         newObject = helpers.getMember("newObject");
+        functionOf = helpers.getMember("functionOf");
         undefined = context.eval(Source.newBuilder("js", "undefined", "reknit-undefined.js").internal(true).buildLiteral());
     }
 }

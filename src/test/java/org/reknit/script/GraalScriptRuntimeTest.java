@@ -121,6 +121,22 @@ class GraalScriptRuntimeTest {
     }
 
     @Test
+    void aSourceCannotCloseItsWrapperAndRunAtCompileTime() {
+        String expression = "1) }); globalThis.escaped = true; ((function(){ (1";
+        ScriptFailure e = assertThrows(ScriptFailure.class, () -> expr(expression));
+        assertEquals(ScriptFailure.Reason.SYNTAX, e.reason());
+        assertTrue(e.getMessage().startsWith("line 1: "), e.getMessage());
+        String program = "x = 1;\n}); globalThis.escaped = true; (function(){";
+        ScriptFailure p = assertThrows(ScriptFailure.class,
+                () -> js.compile(program, ScriptMode.PROGRAM, List.of(), "p"));
+        assertTrue(p.getMessage().startsWith("line 2: "), p.getMessage());
+        assertEquals("undefined", js.typeOf(js.evalGlobal("globalThis.escaped", "check")));
+        assertTrue(js.syntaxError(expression, ScriptMode.EXPRESSION).isPresent());
+        assertTrue(js.syntaxError(program, ScriptMode.PROGRAM).isPresent());
+        assertEquals(Truth.TRUE, js.condition(expr("true")));
+    }
+
+    @Test
     void aGlobalProgramMayNotReturn() {
         assertEquals(Optional.empty(), js.syntaxError("x = 1;\nreturn 2;", ScriptMode.PROGRAM));
         Optional<String> error = js.globalSyntaxError("x = 1;\nreturn 2;");
