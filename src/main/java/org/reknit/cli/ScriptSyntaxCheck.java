@@ -27,6 +27,7 @@ public final class ScriptSyntaxCheck {
 
     private final ScriptRuntime runtime;
     private final List<Diagnostic> found = new ArrayList<>();
+    private final SourceLines sources = new SourceLines();
 
     public ScriptSyntaxCheck(ScriptRuntime runtime) {
         this.runtime = runtime;
@@ -92,11 +93,19 @@ public final class ScriptSyntaxCheck {
         Optional<String> error = runtime.syntaxError(source, mode);
         if (error.isEmpty()) return;
         String message = error.get();
+        SourceLocation where = at;
         Matcher m = LINE.matcher(message);
         if (m.matches()) {
+            int scriptLine = Integer.parseInt(m.group(1));
+            int firstLine = sources.lineOfText(at, source);
             boolean multiLine = source.strip().contains("\n");
-            message = (multiLine ? "line " + m.group(1) + " of the script: " : "") + m.group(2);
+            if (firstLine > 0) {
+                where = new SourceLocation(at.file(), firstLine + scriptLine - 1, firstLine + scriptLine - 1 == at.line() ? at.column() : 0);
+                message = m.group(2);
+            } else {
+                message = (multiLine ? "line " + scriptLine + " of the script: " : "") + m.group(2);
+            }
         }
-        found.add(Diagnostic.error(at, "JavaScript syntax error in " + what + ": " + message));
+        found.add(Diagnostic.error(where, "JavaScript syntax error in " + what + ": " + message));
     }
 }

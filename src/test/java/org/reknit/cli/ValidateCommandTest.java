@@ -85,6 +85,14 @@ class ValidateCommandTest {
     }
 
     @Test
+    void syntaxErrorsInMultiLineScriptsPointAtTheFileLine() {
+        Run r = reknit("validate", BROKEN + "js-multiline-error.xml");
+        assertEquals(2, r.exit(), r.out() + r.err());
+        assertTrue(r.out().startsWith(BROKEN + "js-multiline-error.xml:6:"), r.out());
+        assertTrue(r.out().contains("JavaScript syntax error in the init script"), r.out());
+    }
+
+    @Test
     void unreadableFileExitsTwo() {
         Run r = reknit("validate", BROKEN + "does-not-exist.xml");
         assertEquals(2, r.exit());
