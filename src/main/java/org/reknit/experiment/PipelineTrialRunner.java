@@ -7,6 +7,7 @@ import org.reknit.api.RunSetupException;
 import org.reknit.api.Scenario;
 import org.reknit.api.ScenarioParser;
 import org.reknit.api.Session;
+import org.reknit.engine.EngineOptions;
 import org.reknit.model.load.LoadResult;
 import org.reknit.model.load.ModelLoader;
 import org.reknit.repair.RepairAttempt;
@@ -28,7 +29,10 @@ final class PipelineTrialRunner implements TrialRunner {
         Scenario scenario = ScenarioParser.parse(trial.name() + ".scenario.json", trial.scenarioJson());
         RepairSettings repair = new RepairSettings(true, bounds.maxRepairs(), scenario.repair().maxDepth(),
                 bounds.maxPlanLength(), bounds.maxStates(), bounds.plannerTimeoutMillis());
-        RunOptions options = RunOptions.defaults().withRepair(repair).withSolveEveryCandidate(true);
+        RunOptions defaults = RunOptions.defaults();
+        // Large shapes have tens of thousands of tasks: the step bound is there to end loops, not big trees.
+        RunOptions options = new RunOptions(defaults.trustScripts(), defaults.scriptTimeout(), repair,
+                new EngineOptions(null, null, 50 * Math.max(1000, trial.taskCount()), 10), true);
         try (Session session = Session.open(loaded, scenario, options, planner)) {
             RunReport report = session.run();
             if (session.repairs().isEmpty()) {
