@@ -28,7 +28,10 @@ public final class PlanValidator {
     }
 
     public static Validation validate(PlanningProblem problem, List<GroundAction> plan) {
-        Vocabulary vocabulary = Vocabulary.check(problem);
+        return validate(problem, plan, Vocabulary.check(problem));
+    }
+
+    static Validation validate(PlanningProblem problem, List<GroundAction> plan, Vocabulary vocabulary) {
         RuleEvaluator rules = new RuleEvaluator(problem, vocabulary);
         SymbolicState state = problem.initial();
         for (int step = 0; step < plan.size(); step++) {

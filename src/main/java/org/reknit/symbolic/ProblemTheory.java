@@ -38,7 +38,7 @@ final class ProblemTheory {
             theory.add(PrologTerms.clause(new Struct("derived_pre", new Int(i), s), PrologTerms.conjunction(tests)));
         }
         // keeps derived_pre/2 defined, so that no call of it fails for want of a clause
-        theory.add(PrologTerms.clause(new Struct("derived_pre", new Struct("none"), new Var()), new Struct("fail")));
+        theory.add(PrologTerms.clause(new Struct("derived_pre", new Struct("none"), new Var("Any")), new Struct("fail")));
         for (Struct rule : vocabulary.rules().stateThreaded(vocabulary.fluents(), vocabulary.derived())) theory.add(rule);
         return theory;
     }

@@ -43,6 +43,10 @@ public final class PrologStripsPlanner implements Planner {
     private final Prolog engine;
     private final StripsSearchLibrary library = new StripsSearchLibrary();
     private List<String> installed = List.of();
+    private List<String> installedText = List.of();
+    private final Object haltLock = new Object();
+    private long searchId;
+    private long haltable = -1;
 
     public PrologStripsPlanner() {
         engine = new Prolog();
@@ -81,22 +85,36 @@ public final class PrologStripsPlanner implements Planner {
         install(ProblemTheory.of(problem, vocabulary, task));
         long deadline = start + TimeUnit.MILLISECONDS.toNanos(bounds.timeoutMillis());
         library.begin(task, bounds.maxStates(), deadline);
+        long id = ++searchId;
+        synchronized (haltLock) {
+            haltable = id;
+        }
         ScheduledFuture<?> watchdog = WATCHDOG.schedule(() -> {
-            library.stopForTime();
-            engine.solveHalt();
+            // a halt that arrives after this search ended must not hit the next one
+            synchronized (haltLock) {
+                if (haltable != id) return;
+                library.stopForTime();
+                engine.solveHalt();
+            }
         }, Math.max(0, deadline - System.nanoTime()), TimeUnit.NANOSECONDS);
         try {
             Var result = new Var("Result");
             SolveInfo info = engine.solve(new Struct("plan_bfs", new Int(bounds.maxPlanLength()), result));
+            synchronized (haltLock) {
+                haltable = -1;
+            }
             watchdog.cancel(false);
-            return interpret(info, result, problem, task, bounds, start);
+            return interpret(info, result, problem, vocabulary, task, bounds, start);
         } finally {
+            synchronized (haltLock) {
+                haltable = -1;
+            }
             watchdog.cancel(false);
             library.end();
         }
     }
 
-    private PlanResult interpret(SolveInfo info, Var result, PlanningProblem problem, GroundTask task,
+    private PlanResult interpret(SolveInfo info, Var result, PlanningProblem problem, Vocabulary vocabulary, GroundTask task,
                                  PlannerBounds bounds, long start) {
         int states = library.statesGenerated();
         StripsSearchLibrary.Stop stop = library.stopReason();
@@ -118,7 +136,7 @@ public final class PrologStripsPlanner implements Planner {
             case "found/1" -> {
                 int handle = ((alice.tuprolog.Number) s.getArg(0).getTerm()).intValue();
                 List<GroundAction> plan = library.planTo(handle);
-                PlanValidator.Validation check = PlanValidator.validate(problem, plan);
+                PlanValidator.Validation check = PlanValidator.validate(problem, plan, vocabulary);
                 if (!check.ok()) {
                     throw new IllegalStateException("planner produced an invalid plan " + plan + ": " + check.message());
                 }
@@ -147,6 +165,8 @@ public final class PrologStripsPlanner implements Planner {
 
     /** Replaces the previous problem's clauses with this problem's; the base theory stays loaded. */
     private void install(ProblemTheory theory) {
+        List<String> text = theory.clauses().stream().map(Struct::toString).toList();
+        if (text.equals(installedText)) return; // the repair loop often asks the same goal again
         for (String indicator : installed) {
             int slash = indicator.lastIndexOf('/');
             engine.getTheoryManager().abolish(new Struct("/", new Struct(indicator.substring(0, slash)),
@@ -154,6 +174,7 @@ public final class PrologStripsPlanner implements Planner {
         }
         for (Struct clause : theory.clauses()) engine.getTheoryManager().assertZ(clause, true, null, false);
         installed = new ArrayList<>(theory.indicators());
+        installedText = text;
     }
 
     private static long micros(long startNanos) {

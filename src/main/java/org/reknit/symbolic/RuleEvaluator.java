@@ -20,6 +20,13 @@ import org.reknit.model.Literal;
  * so that validation checks it. The engine is created only when a problem needs it.
  */
 final class RuleEvaluator {
+    /** Creating an engine costs 5-9 ms warm; one per thread is reused, as every load replaces its theory. */
+    private static final ThreadLocal<Prolog> ENGINES = ThreadLocal.withInitial(() -> {
+        Prolog engine = new Prolog();
+        engine.setWarning(false); // fluents with no true atom are unknown predicates; that just means false
+        return engine;
+    });
+
     private final PlanningProblem problem;
     private final Vocabulary vocabulary;
     private Prolog engine;
@@ -54,8 +61,8 @@ final class RuleEvaluator {
 
     private void load(SymbolicState state) {
         if (engine == null) {
-            engine = new Prolog();
-            engine.setWarning(false); // fluents with no true atom are unknown predicates; that just means false
+            engine = ENGINES.get();
+            loaded = null;
         }
         if (state.equals(loaded)) return;
         List<Term> clauses = new ArrayList<>();
