@@ -39,7 +39,9 @@ final class CandidateCollector {
     List<Candidate> collect(Node goal, Breakdown breakdown) {
         Walk w = new Walk(breakdown);
         for (Node n = breakdown.node(); n != null; n = n.parent()) w.upFromBroken.put(n, w.upFromBroken.size());
-        visit(goal, w);
+        // The goal's siblings on the agenda are repair steps spliced before it (for its own precondition).
+        if (goal.parent() == null) visit(goal, w);
+        else for (Node top : goal.parent().children()) visit(top, w);
         w.out.sort(Comparator.comparingInt(Candidate::distance)
                 .thenComparing(c -> !c.broken())
                 .thenComparingInt(Candidate::kindRank)

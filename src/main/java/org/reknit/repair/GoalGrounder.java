@@ -1,10 +1,15 @@
 package org.reknit.repair;
 
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 
 import org.reknit.engine.Node;
 import org.reknit.model.Atom;
+import org.reknit.model.Binding;
 import org.reknit.model.Literal;
 import org.reknit.model.SymbolicCondition;
 import org.reknit.model.Term;
@@ -13,9 +18,13 @@ import org.reknit.symbolic.WorldSnapshot;
 
 /**
  * Turns a candidate's symbolic condition into a planner goal: {@code ?slot} becomes the symbol of the slot's
- * current value, or an existential variable while the slot is undefined (the contract, section 2).
+ * current value, or an existential variable while the slot is undefined (the contract, section 2). A step
+ * inside a task not yet expanded has no slots yet; it gets the values that identity bindings
+ * ({@code $step.x = $this.y}) of the recipes on the way would give it, and variables for the rest.
  */
 final class GoalGrounder {
+    private static final Pattern FROM_THIS = Pattern.compile("\\s*\\$this\\.([A-Za-z_][A-Za-z0-9_]*)\\s*");
+
     private final ScriptRuntime runtime;
 
     GoalGrounder(ScriptRuntime runtime) {
@@ -29,27 +38,50 @@ final class GoalGrounder {
         }
     }
 
-    List<Literal> ground(SymbolicCondition condition, Node owner, WorldSnapshot world) throws Unsayable {
+    List<Literal> ground(Candidate c, WorldSnapshot world) throws Unsayable {
+        Map<String, Object> slots = c.isVirtual() ? virtualSlots(c) : null;
+        Node owner = c.node();
         List<Literal> out = new ArrayList<>();
-        for (Literal l : condition.literals()) {
+        for (Literal l : c.condition().literals()) {
             List<Term> args = new ArrayList<>();
-            for (Term t : l.atom().args()) args.add(ground(t, owner, world));
+            for (Term t : l.atom().args()) {
+                if (!(t instanceof Term.SlotRef ref)) {
+                    args.add(t);
+                    continue;
+                }
+                Object value = slots != null ? slots.get(ref.slot()) : runtime.get(owner.self(), ref.slot());
+                args.add(term(ref.slot(), value, c, world));
+            }
             out.add(new Literal(l.positive(), new Atom(l.atom().predicate(), args)));
         }
         return out;
     }
 
-    private Term ground(Term t, Node owner, WorldSnapshot world) throws Unsayable {
-        if (!(t instanceof Term.SlotRef ref)) return t;
-        if (owner == null) return new Term.Variable("S_" + ref.slot(), null);
-        Object value = runtime.get(owner.self(), ref.slot());
-        if (runtime.isUndefined(value) || runtime.isNull(value)) return new Term.Variable("S_" + ref.slot(), null);
+    private Term term(String slot, Object value, Candidate c, WorldSnapshot world) throws Unsayable {
+        if (value == null || runtime.isUndefined(value) || runtime.isNull(value)) return new Term.Variable("S_" + slot, null);
         String symbol = world.symbolOf(value);
         if (symbol == null) {
-            throw new Unsayable("slot " + ref.slot() + " of " + owner.taskId() + " holds " + runtime.display(value)
+            throw new Unsayable("slot " + slot + " of " + c.where() + " holds " + runtime.display(value)
                     + ", which is no object of the world");
         }
         return new Term.Constant(symbol);
+    }
+
+    /** The slot values the steps on the candidate's path would receive from {@code $this.x} identity bindings. */
+    private Map<String, Object> virtualSlots(Candidate c) {
+        Map<String, Object> current = null;
+        for (Candidate.Hop hop : c.inside()) {
+            Map<String, Object> next = new HashMap<>();
+            for (Binding b : hop.recipe().bindings()) {
+                if (!b.target().equals(hop.step().name())) continue;
+                Matcher m = FROM_THIS.matcher(b.value());
+                if (!m.matches()) continue;
+                Object v = current == null ? runtime.get(c.node().self(), m.group(1)) : current.get(m.group(1));
+                if (v != null && !runtime.isUndefined(v)) next.put(b.targetSlot(), v);
+            }
+            current = next;
+        }
+        return current == null ? Map.of() : current;
     }
 
     static String show(List<Literal> goal) {

@@ -112,9 +112,15 @@ public final class Repairer {
                     : "the planner found no plan for any of the " + candidates.size() + " candidates";
             return fail(number, b, why, calls, candidates.size(), start);
         }
-        repairsDone++;
         List<PlannedStep> steps = steps(chosen.result().plan(), snapshot);
-        Splicer.Result r = splicer.splice(engine.goal(), broken, chosen.candidate(), steps, number, nesting + 1);
+        Splicer.Result r;
+        try {
+            r = splicer.splice(engine.goal(), broken, chosen.candidate(), steps, number, nesting + 1);
+        } catch (Splicer.SpliceRefused e) {
+            return fail(number, b, "the plan for the " + chosen.candidate().kindLabel() + " of " + chosen.candidate().where()
+                    + " could not be spliced: " + e.getMessage(), calls, candidates.size(), start);
+        }
+        repairsDone++;
         events.emit(new RepairEvents.Spliced(number, chosen.candidate().kindLabel(), r.target().taskId(), r.target().path(),
                 chosen.result().plan().stream().map(GroundAction::toString).toList(), r.placement(),
                 r.superseded().stream().map(Node::path).toList()));
@@ -136,10 +142,9 @@ public final class Repairer {
     }
 
     private PlannerCall plan(int number, Candidate c, WorldSnapshot snapshot, PlanningProblem base, Node broken) {
-        Node owner = c.isVirtual() ? null : c.node();
         List<Literal> goal;
         try {
-            goal = grounder.ground(c.condition(), owner, snapshot);
+            goal = grounder.ground(c, snapshot);
         } catch (GoalGrounder.Unsayable e) {
             PlannerCall call = new PlannerCall(c, List.of(), null, e.getMessage());
             emitCall(number, call);

@@ -23,10 +23,20 @@ final class Splicer {
 
     record Result(Node target, String placement, List<Node> spliced, List<Node> superseded) { }
 
+    /** The plan cannot be put where its candidate is; the tree was not changed beyond expansions. */
+    static final class SpliceRefused extends RuntimeException {
+        SpliceRefused(String message) {
+            super(message);
+        }
+    }
+
     Result splice(Node goal, Node broken, Candidate c, List<PlannedStep> plan, int repair, int nesting) {
         Node target = c.node();
         for (Candidate.Hop hop : c.inside()) {
             surgery.expand(target, hop.recipe());
+            if (target.decomposition() == null) {
+                throw new SpliceRefused("recipe " + hop.recipe().id() + " of " + target.path() + " could not be applied (a binding conflict)");
+            }
             target = target.decomposition().step(hop.step().name());
         }
         List<Node> superseded = supersedeBetween(goal, broken, target, repair);
