@@ -32,10 +32,23 @@ public final class ModelValidation {
     public LoadResult validate(List<Path> files) {
         LoadResult loaded = new ModelLoader().load(files);
         if (runtimes == null || loaded.models().isEmpty()) return loaded;
-        List<Diagnostic> all = new ArrayList<>(loaded.diagnostics());
         try (ScriptRuntime runtime = runtimes.get()) {
-            all.addAll(new ScriptSyntaxCheck(runtime).check(loaded.models()));
+            return withScriptCheck(loaded, files, runtime);
         }
+    }
+
+    /**
+     * Validation whose JavaScript pass uses a runtime the caller already has (and keeps open), which saves
+     * starting a second JavaScript context. Nothing is run in it.
+     */
+    public static LoadResult validate(List<Path> files, ScriptRuntime runtime) {
+        LoadResult loaded = new ModelLoader().load(files);
+        return loaded.models().isEmpty() ? loaded : withScriptCheck(loaded, files, runtime);
+    }
+
+    private static LoadResult withScriptCheck(LoadResult loaded, List<Path> files, ScriptRuntime runtime) {
+        List<Diagnostic> all = new ArrayList<>(loaded.diagnostics());
+        all.addAll(new ScriptSyntaxCheck(runtime).check(loaded.models()));
         List<String> order = files.stream().map(Path::toString).toList();
         all.sort(Comparator.comparingInt((Diagnostic d) -> {
             int i = order.indexOf(d.location().file());
