@@ -36,6 +36,20 @@ class PrologStripsPlannerProperties {
         }
     }
 
+    @Property(tries = 60)
+    void withDerivedPredicatesPlansAreShortestAndNoPlanIsTrue(@ForAll("seeds") long seed) {
+        PlanningProblem problem = RandomProblems.generateWithRules(seed);
+        BreadthFirstReference.Answer reference = BreadthFirstReference.solve(problem, 100_000);
+        PlanResult result = planner.plan(problem, ROOMY);
+        String context = "seed " + seed + ": " + result + " reference " + reference;
+        if (reference.solvable()) {
+            assertEquals(Status.FOUND, result.status(), context);
+            assertEquals(reference.shortest(), result.plan().size(), context);
+        } else {
+            assertEquals(Status.NO_PLAN, result.status(), context);
+        }
+    }
+
     @Property(tries = 100)
     void aLengthBoundIsNeverReportedAsNoPlan(@ForAll("seeds") long seed) {
         PlanningProblem problem = RandomProblems.generate(seed);

@@ -32,6 +32,36 @@ public final class RandomProblems {
                 Set.of("p/1", "q/1", "r/2", "s/0"));
     }
 
+    /** The same kind of problem plus derived predicates d/1 and e/0 used in some preconditions and goals. */
+    public static PlanningProblem generateWithRules(long seed) {
+        PlanningProblem base = generate(seed);
+        Random rnd = new Random(seed ^ 0x5DEECE66DL);
+        List<OperatorSchema> ops = new ArrayList<>();
+        for (OperatorSchema op : base.operators()) {
+            List<Literal> pre = new ArrayList<>(op.precondition());
+            if (rnd.nextInt(3) == 0) {
+                List<String> names = op.parameters().stream().map(Parameter::name).toList();
+                Term arg = names.isEmpty() ? new Term.Constant(base.objectsOf("T").get(0))
+                        : new Term.SlotRef(names.get(rnd.nextInt(names.size())));
+                pre.add(new Literal(rnd.nextBoolean(), rnd.nextBoolean() ? new Atom("d", List.of(arg)) : new Atom("e", List.of())));
+            }
+            ops.add(new OperatorSchema(op.name(), op.parameters(), pre, op.addEffects(), op.deleteEffects()));
+        }
+        List<Literal> goal = new ArrayList<>(base.goal());
+        List<String> objects = base.objectsOf("T");
+        goal.add(switch (rnd.nextInt(4)) {
+            case 0 -> new Literal(true, new Atom("d", List.of(new Term.Constant(objects.get(rnd.nextInt(objects.size()))))));
+            case 1 -> new Literal(true, new Atom("d", List.of(new Term.Variable("Z", null))));
+            case 2 -> new Literal(false, new Atom("d", List.of(new Term.Variable("Z", null))));
+            default -> new Literal(rnd.nextBoolean(), new Atom("e", List.of()));
+        });
+        String rules = "d(X) :- p(X), \\+ q(X).\n"
+                + "d(X) :- r(X, X).\n"
+                + "e :- r(X, Y), X \\== Y, d(Y).\n";
+        return new PlanningProblem(base.objectsByType(), ops, base.initial(), goal, rules, Set.of("d/1", "e/0"),
+                base.declaredFluents());
+    }
+
     private static OperatorSchema operator(String name, Random rnd, List<String> objects) {
         int paramCount = rnd.nextInt(3);
         List<Parameter> params = new ArrayList<>();
