@@ -5,6 +5,7 @@ import java.util.Collection;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import java.util.function.Function;
 import java.util.function.Predicate;
 import org.reknit.model.SourceLocation;
 import org.reknit.script.ScriptMode;
@@ -25,8 +26,30 @@ public final class ScenarioChecker {
      */
     public static List<String> check(Scenario scenario, Predicate<String> taskExists,
                                      Collection<String> knownTaskIds, ScriptRuntime runtime) {
+        return check(scenario, taskExists, knownTaskIds, null, runtime);
+    }
+
+    /**
+     * As {@link #check(Scenario, Predicate, Collection, ScriptRuntime)}, and also that every input names an
+     * input slot of the goal task.
+     *
+     * @param inputSlotsOf the input slot names of a task id, or null when that is not to be checked
+     */
+    public static List<String> check(Scenario scenario, Predicate<String> taskExists, Collection<String> knownTaskIds,
+                                     Function<String, Collection<String>> inputSlotsOf, ScriptRuntime runtime) {
         List<String> problems = new ArrayList<>();
-        checkTask(scenario.goal(), scenario.goalLocation(), "goal", taskExists, knownTaskIds, problems);
+        boolean goalExists = checkTask(scenario.goal(), scenario.goalLocation(), "goal", taskExists, knownTaskIds,
+                problems);
+        if (goalExists && inputSlotsOf != null) {
+            Collection<String> slots = inputSlotsOf.apply(scenario.goal());
+            for (String slot : scenario.inputs().keySet()) {
+                if (!slots.contains(slot)) {
+                    problems.add(scenario.inputLocation(slot) + ": input \"" + slot + "\" is not an input slot of \""
+                            + scenario.goal() + "\"" + ScenarioSuggestions.didYouMean(slot, slots)
+                            + (slots.isEmpty() ? " (it has none)" : " (its inputs: " + String.join(", ", slots) + ")"));
+                }
+            }
+        }
         for (Map.Entry<String, String> input : scenario.inputs().entrySet()) {
             Optional<String> error = runtime.syntaxError(input.getValue(), ScriptMode.EXPRESSION);
             error.ifPresent(e -> problems.add(scenario.inputLocation(input.getKey()) + ": input \"" + input.getKey()
@@ -46,11 +69,13 @@ public final class ScenarioChecker {
         return problems;
     }
 
-    private static void checkTask(String id, SourceLocation at, String what, Predicate<String> taskExists,
-                                  Collection<String> knownTaskIds, List<String> problems) {
-        if (!taskExists.test(id)) {
-            problems.add(at + ": " + what + " names no task of the model: \"" + id + "\""
-                    + ScenarioSuggestions.didYouMean(id, knownTaskIds));
+    private static boolean checkTask(String id, SourceLocation at, String what, Predicate<String> taskExists,
+                                     Collection<String> knownTaskIds, List<String> problems) {
+        if (taskExists.test(id)) {
+            return true;
         }
+        problems.add(at + ": " + what + " names no task of the model: \"" + id + "\""
+                + ScenarioSuggestions.didYouMean(id, knownTaskIds));
+        return false;
     }
 }

@@ -83,6 +83,16 @@ class ScenarioCheckerTest {
     }
 
     @Test
+    void inputsMustNameInputSlotsOfTheGoalWhenAsked() {
+        Scenario s = ScenarioParser.parse("s.json", "{\"goal\": \"Transport\",\n \"inputs\": {\"itme\": \"1\", \"door\": \"2\"}}");
+        List<String> problems = ScenarioChecker.check(s, TASKS::contains, TASKS,
+                id -> id.equals("Transport") ? List.of("item", "door") : List.of(), js);
+        assertEquals(List.of("s.json:2:21: input \"itme\" is not an input slot of \"Transport\"; did you mean \"item\"?"
+                + " (its inputs: item, door)"), problems);
+        assertEquals(List.of(), ScenarioChecker.check(s, TASKS::contains, TASKS, js));
+    }
+
+    @Test
     void checkingRunsNoScript() {
         js.runGlobal("var fired = false;", "init");
         assertEquals(List.of(), check("{\"goal\": \"Transport\", \"events\": [{\"atStep\": 1, \"script\": \"fired = true;\"}]}"));
