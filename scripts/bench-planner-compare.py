@@ -72,7 +72,7 @@ def fmt(x, digits=2):
 
 
 def main():
-    ours_tsv, pddl, venv = sys.argv[1:4]
+    ours_tsv, pddl, venv = (os.path.abspath(a) for a in sys.argv[1:4])
     runs = int(sys.argv[4]) if len(sys.argv) > 4 else 3
     ours = {}
     with open(ours_tsv) as f:
@@ -81,7 +81,8 @@ def main():
             row = dict(zip(header, line.rstrip("\n").split("\t")))
             ours[row["problem"]] = row
     print("| problem | length ours / pyperplan / FD | states ours (generated) / pyperplan (expanded) / FD (generated)"
-          " | search ms ours (median, min) / pyperplan / FD | ours/pyperplan | ours/FD | process ms pyperplan / FD"
+          " | ms: ours whole warm plan() call (median, min) / pyperplan search / FD search"
+          " | ours/pyperplan (median-based, min-based) | ours/FD (median, min) | process ms pyperplan / FD"
           " | lengths agree |")
     print("|---|---|---|---|---|---|---|---|")
     disagreements = 0
@@ -101,8 +102,13 @@ def main():
         def cell(r, key, digits=2):
             return r["error"] if "error" in r else (fmt(r[key], digits) if isinstance(r[key], float) else str(r[key]))
 
-        ratio_p = fmt(ours_ms / pyp["search_ms"], 1) if "search_ms" in pyp and pyp["search_ms"] > 0 else "n/a"
-        ratio_f = fmt(ours_ms / fd["search_ms"], 1) if "search_ms" in fd and fd["search_ms"] > 0 else "n/a"
+        def ratio(r):
+            if "search_ms" not in r or r["search_ms"] <= 0:
+                return "n/a"
+            return f"{ours_ms / r['search_ms']:.1f}, {ours_min / r['search_ms']:.1f}"
+
+        ratio_p = ratio(pyp)
+        ratio_f = ratio(fd)
         print(f"| {name} | {ours_len} / {cell(pyp, 'length')} / {cell(fd, 'length')} "
               f"| {row['states']} / {cell(pyp, 'states')} / {cell(fd, 'states')} "
               f"| {ours_ms:.2f}, {ours_min:.2f} / {cell(pyp, 'search_ms', 3)} / {cell(fd, 'search_ms', 3)} "
