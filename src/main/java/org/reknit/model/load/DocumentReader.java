@@ -12,7 +12,6 @@ import javax.xml.stream.XMLInputFactory;
 import javax.xml.stream.XMLStreamConstants;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
-import org.reknit.model.Atom;
 import org.reknit.model.Binding;
 import org.reknit.model.Condition;
 import org.reknit.model.Literal;
@@ -122,7 +121,7 @@ final class DocumentReader {
                 metadata.put(local, in.text());
             } else if (Namespaces.SYMBOLIC.equals(childNs) && "world".equals(local)) {
                 if (world != null) diagnostics.error(in.here(), "a model may have only one <s:world>");
-                world = world();
+                world = new WorldReader(in, diagnostics).read();
             } else {
                 in.skipElement();
             }
@@ -341,79 +340,6 @@ final class DocumentReader {
             return null;
         }
         return new TaskRef(uri, local);
-    }
-
-    private World world() throws FatalModelProblem {
-        SourceLocation at = in.here();
-        List<World.ObjectDecl> objects = new ArrayList<>();
-        List<World.ObjectGroup> groups = new ArrayList<>();
-        List<World.Fluent> fluents = new ArrayList<>();
-        StringBuilder rules = new StringBuilder();
-        List<String> derived = new ArrayList<>();
-        while (nextChild()) {
-            SourceLocation here = in.here();
-            if (!Namespaces.SYMBOLIC.equals(in.reader().getNamespaceURI())) {
-                diagnostics.error(here, "<" + in.reader().getLocalName() + "> is not allowed in <s:world>");
-                in.skipElement();
-                continue;
-            }
-            switch (in.reader().getLocalName()) {
-                case "object" -> {
-                    objects.add(new World.ObjectDecl(required("name", here), required("type", here),
-                            required("value", here), here));
-                    in.skipElement();
-                }
-                case "objects" -> {
-                    groups.add(new World.ObjectGroup(required("type", here), required("from", here), here));
-                    in.skipElement();
-                }
-                case "fluent" -> {
-                    World.Fluent f = fluent(here);
-                    if (f != null) fluents.add(f);
-                    in.skipElement();
-                }
-                case "rules" -> {
-                    String text = in.text();
-                    try {
-                        for (String indicator : RuleHeads.indicators(text)) {
-                            if (!derived.contains(indicator)) derived.add(indicator);
-                        }
-                    } catch (StripsSyntaxException e) {
-                        diagnostics.error(here, "<s:rules> cannot be read: " + e.getMessage());
-                    }
-                    if (rules.length() > 0) rules.append('\n');
-                    rules.append(text);
-                }
-                default -> {
-                    diagnostics.error(here, "<s:" + in.reader().getLocalName()
-                            + "> is not allowed in <s:world> (expected s:object, s:objects, s:fluent or s:rules)");
-                    in.skipElement();
-                }
-            }
-        }
-        return new World(objects, groups, fluents, rules.toString(), derived, at);
-    }
-
-    private World.Fluent fluent(SourceLocation at) {
-        String atomText = required("atom", at);
-        String probe = required("probe", at);
-        if (atomText.isEmpty()) return null;
-        try {
-            Atom pattern = StripsParser.parsePattern(atomText);
-            return new World.Fluent(pattern, probe, at);
-        } catch (StripsSyntaxException e) {
-            diagnostics.error(at, "fluent atom=\"" + atomText + "\" is not a valid pattern: " + e.getMessage());
-            return null;
-        }
-    }
-
-    private String required(String attribute, SourceLocation at) {
-        String v = in.attr(attribute);
-        if (v == null || v.isEmpty()) {
-            diagnostics.error(at, "<s:" + in.reader().getLocalName() + "> needs a " + attribute + "= attribute");
-            return "";
-        }
-        return v;
     }
 
     private static String orEmpty(String s) {
