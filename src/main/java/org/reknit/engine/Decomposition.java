@@ -15,6 +15,9 @@ public final class Decomposition {
     private final Recipe recipe;
     private final List<Node> children = new ArrayList<>();
     private final Map<String, Node> byStep = new LinkedHashMap<>();
+    /** Children before this index were all finished in epoch {@link #prefixEpoch}; the visit starts there. */
+    private int finishedPrefix;
+    private int prefixEpoch = -1;
 
     Decomposition(Recipe recipe) {
         this.recipe = recipe;
@@ -44,5 +47,17 @@ public final class Decomposition {
 
     void insert(int index, Node child) {
         children.add(index, child);
+        prefixEpoch = -1;
+    }
+
+    /** Where a visit may start: every child before it is finished (valid only within one epoch). */
+    int finishedPrefix(Epoch epoch) {
+        return epoch != null && prefixEpoch == epoch.value() ? finishedPrefix : 0;
+    }
+
+    void finishedUpTo(int index, Epoch epoch) {
+        if (epoch == null) return;
+        finishedPrefix = index;
+        prefixEpoch = epoch.value();
     }
 }

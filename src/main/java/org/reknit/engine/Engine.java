@@ -44,6 +44,7 @@ public final class Engine {
     private Breakdown pending;
     private EngineHooks hooks = EngineHooks.NONE;
     private final Node agenda;
+    private final Epoch epoch = new Epoch();
     private Node goal;
     private int serials;
     private int primitivesRun;
@@ -61,6 +62,7 @@ public final class Engine {
         this.bindings = new BindingPropagator(runtime, events);
         this.groundingScripts = new GroundingScripts(models, options);
         this.agenda = new Node(serials++, AGENDA_TASK, null, null, null, runtime.newObject(), false);
+        this.agenda.epoch = epoch;
         this.agenda.decomposition = new Decomposition(null);
     }
 
@@ -266,7 +268,10 @@ public final class Engine {
             for (int i = 0; i < max; i++) {
                 String name = i == 0 ? step.name() : step.name() + "$" + i;
                 Node child = newNode(task, n, name, step, i >= step.minOccurs());
-                if (recipe.ordered()) child.predecessors.addAll(previous);
+                if (recipe.ordered()) {
+                    child.predecessors.addAll(previous);
+                    child.chained = true;
+                }
                 else if (i > 0) child.predecessors.add(mine.get(i - 1));
                 d.add(child);
                 mine.add(child);
@@ -300,8 +305,16 @@ public final class Engine {
     private Found visitChildren(Node n) {
         Found stuck = null;
         Found wait = null;
-        for (Node c : n.decomposition.children()) {
-            if (c.isFinished()) continue;
+        Decomposition d = n.decomposition;
+        List<Node> children = d.children();
+        boolean prefix = true;
+        for (int i = d.finishedPrefix(epoch); i < children.size(); i++) {
+            Node c = children.get(i);
+            if (c.isFinished()) {
+                if (prefix) d.finishedUpTo(i + 1, epoch);
+                continue;
+            }
+            prefix = false;
             if (c.isBlocked()) continue;
             if (c.isOptionalStep() && !c.isStarted()) continue;
             Found f = visit(c);
@@ -413,12 +426,18 @@ public final class Engine {
         for (Node a = n; a != null; a = a.parent()) passUnstartedPredecessors(a);
     }
 
-    /** §1.6: an optional step nobody started is passed once a successor starts; looked-through ones too. */
+    /**
+     * §1.6: an optional step nobody started is passed once a successor starts; looked-through ones too.
+     * Latest first: in an ordered recipe, the steps before a done one were settled when it started.
+     */
     private static void passUnstartedPredecessors(Node n) {
-        for (Node p : n.predecessors) {
+        for (int i = n.predecessors.size() - 1; i >= 0; i--) {
+            Node p = n.predecessors.get(i);
             if (p.isOptionalStep() && !p.passed && !p.isStarted() && !p.isFinished()) {
                 p.passed = true;
                 passUnstartedPredecessors(p);
+            } else if (n.chained && p.status().isDone()) {
+                break;
             }
         }
     }
@@ -487,6 +506,7 @@ public final class Engine {
     }
 
     private void retry(Node a) {
+        epoch.bump();
         Decomposition old = a.decomposition;
         for (Node c : old.children()) markRetried(c);
         a.history.add(old);
@@ -562,7 +582,14 @@ public final class Engine {
     // ---------------------------------------------------------------- for TreeSurgery
 
     Node newNode(TaskClass task, Node parent, String stepName, Step step, boolean optional) {
-        return new Node(serials++, task, parent, stepName, step, runtime.newObject(), optional);
+        Node n = new Node(serials++, task, parent, stepName, step, runtime.newObject(), optional);
+        n.epoch = epoch;
+        return n;
+    }
+
+    /** Tree surgery may undo what nodes cached about their predecessors and their parents' finished steps. */
+    void treeChanged() {
+        epoch.bump();
     }
 
     void emit(org.reknit.trace.TraceEvent e) {

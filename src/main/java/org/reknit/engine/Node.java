@@ -39,6 +39,15 @@ public final class Node {
     /** Input slots of this node that its decomposition's input-to-input bindings set upward. */
     final Set<String> setUpward = new java.util.LinkedHashSet<>();
     final List<Node> predecessors = new ArrayList<>();
+    /**
+     * True when the predecessors are those of an ordered recipe: every earlier sibling, so the last one's
+     * predecessors include all the others. Lets {@link #isBlocked()} look at the last one only.
+     */
+    boolean chained;
+    /** Null for a node made outside an engine: nothing is cached. */
+    Epoch epoch;
+    /** The epoch in which this node was found not blocked; -1 if never. */
+    private int releasedIn = -1;
     /** 0 for nodes of the model; n for a node spliced by a repair whose nesting is n. */
     int repairDepth;
     /** The number of the repair that spliced this node, or 0. */
@@ -138,8 +147,21 @@ public final class Node {
 
     /** True when a predecessor, here or of an ancestor, is not done. Unstarted optional predecessors are looked through. */
     public boolean isBlocked() {
+        if (epoch != null && releasedIn == epoch.value()) return false;
+        boolean blocked = ownPredecessorsBlock() || parent != null && parent.isBlocked();
+        if (!blocked && epoch != null) releasedIn = epoch.value();
+        return blocked;
+    }
+
+    private boolean ownPredecessorsBlock() {
+        if (chained && !predecessors.isEmpty()) {
+            Node last = predecessors.get(predecessors.size() - 1);
+            if (!predecessorDone(last)) return true;
+            // Our predecessors are last's and last itself: if last is not blocked, none of the others blocks us.
+            if (!last.isBlocked()) return false;
+        }
         for (Node p : predecessors) if (!predecessorDone(p)) return true;
-        return parent != null && parent.isBlocked();
+        return false;
     }
 
     private static boolean predecessorDone(Node p) {

@@ -21,6 +21,7 @@ public final class TreeSurgery {
 
     /** The plan runs next, then {@code target}, whose precondition will be checked again. */
     public List<Node> insertBefore(Node target, List<PlannedStep> plan, int repairNumber, int depth) {
+        engine.treeChanged();
         Node parent = target.parent();
         Decomposition d = parent.decomposition;
         int at = d.children().indexOf(target);
@@ -38,6 +39,7 @@ public final class TreeSurgery {
      * its remaining steps, and {@code target} is then judged by its own postcondition.
      */
     public List<Node> replaceRest(Node target, List<PlannedStep> plan, int repairNumber, int depth) {
+        engine.treeChanged();
         if (target.decomposition == null) {
             target.decomposition = new Decomposition(null);
         } else {
@@ -59,6 +61,7 @@ public final class TreeSurgery {
 
     /** Before {@code target} chooses a recipe again: forget that its recipes were all inapplicable. */
     public void reconsiderRecipes(Node target) {
+        engine.treeChanged();
         target.inapplicable = false;
         target.forgetApplicability();
     }
@@ -78,6 +81,7 @@ public final class TreeSurgery {
 
     /** Clears a failure verdict left on a node (and its failed ancestors) so a repair can resume it. */
     public void clearFailure(Node n) {
+        engine.treeChanged();
         for (Node a = n; a != null; a = a.parent()) {
             if (Boolean.FALSE.equals(a.success)) {
                 a.success = null;
