@@ -93,6 +93,20 @@ class ValidateCommandTest {
     }
 
     @Test
+    void corpusModelValidatesWithTheDiscoModelLoadedFirst() {
+        java.nio.file.Path corpus = java.nio.file.Path.of("../shared/corpus/disco-models");
+        org.junit.jupiter.api.Assumptions.assumeTrue(java.nio.file.Files.isDirectory(corpus),
+                "skipped: the Disco corpus " + corpus + " is not present");
+        String disco = corpus.resolve("disco/Disco.xml").toString();
+        String test = corpus.resolve("disco/Test.xml").toString();
+        Run ok = reknit("validate", disco, test);
+        assertEquals(0, ok.exit(), ok.out() + ok.err());
+        Run missing = reknit("validate", "--no-script-check", test);
+        assertEquals(2, missing.exit());
+        assertTrue(missing.out().contains("load the file whose <taskModel about=\"urn:disco.wpi.edu:Disco\">"), missing.out());
+    }
+
+    @Test
     void unreadableFileExitsTwo() {
         Run r = reknit("validate", BROKEN + "does-not-exist.xml");
         assertEquals(2, r.exit());
