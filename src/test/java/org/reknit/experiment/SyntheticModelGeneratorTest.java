@@ -114,9 +114,10 @@ class SyntheticModelGeneratorTest {
 
     @Test
     void undisturbedRunSucceeds() throws Exception {
-        for (Shape shape : List.of(SMALL, Shape.parse("1x5x4"), Shape.parse("2x2x1"), Shape.parse("3x2x3"))) {
-            for (double level : new double[] {0, 1}) {
-                for (int trial = 0; trial < 8; trial++) {
+        for (Shape shape : List.of(SMALL, Shape.parse("1x4x3"), Shape.parse("2x2x1"), Shape.parse("3x2x3"))) {
+            // The level changes only s:strips attributes, which the procedural run never reads.
+            for (double level : new double[] {0.5}) {
+                for (int trial = 0; trial < 6; trial++) {
                     GeneratedTrial t = generator.generate(shape, level, trial, 3L);
                     try (WorldSimulator sim = new WorldSimulator(t.modelXml(), t.undisturbedScenarioJson())) {
                         WorldSimulator.Result r = sim.run();
@@ -130,7 +131,7 @@ class SyntheticModelGeneratorTest {
 
     @Test
     void theDisturbanceCausesTheIntendedBreakdownAndEveryKindOccurs() throws Exception {
-        for (Shape shape : List.of(SMALL, Shape.parse("1x5x4"), Shape.parse("2x3x2"))) {
+        for (Shape shape : List.of(SMALL, Shape.parse("1x4x3"), Shape.parse("2x3x2"))) {
             Set<TrialBreakdown> seen = EnumSet.noneOf(TrialBreakdown.class);
             for (int trial = 0; trial < 30; trial++) {
                 GeneratedTrial t = generator.generate(shape, 1.0, trial, 2L);

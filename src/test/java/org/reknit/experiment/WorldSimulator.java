@@ -10,6 +10,7 @@ import java.util.Map;
 import javax.xml.parsers.DocumentBuilderFactory;
 import org.graalvm.polyglot.Context;
 import org.graalvm.polyglot.Engine;
+import org.graalvm.polyglot.Source;
 import org.graalvm.polyglot.Value;
 import org.w3c.dom.Document;
 import org.w3c.dom.Element;
@@ -33,6 +34,7 @@ final class WorldSimulator implements AutoCloseable {
     private final List<String> executed = new ArrayList<>();
     private final List<Decided> path = new ArrayList<>();
     private final String goal;
+    private final Map<String, Source> sources = new HashMap<>();
 
     private record Decided(Element task, Element takenRecipe) { }
 
@@ -55,7 +57,12 @@ final class WorldSimulator implements AutoCloseable {
     }
 
     boolean fact(String name) {
-        return js.eval("js", "world." + name).asBoolean();
+        return eval("world." + name).asBoolean();
+    }
+
+    /** The same text is parsed once: GraalJS caches by {@link Source} instance. */
+    private Value eval(String text) {
+        return js.eval(sources.computeIfAbsent(text, t -> Source.create("js", t)));
     }
 
     private Result run(Element task) {
@@ -84,7 +91,7 @@ final class WorldSimulator implements AutoCloseable {
         if (fire("atStep", String.valueOf(executed.size() + 1))
                 && isFalse(first(task, "precondition"))) return breakdown(TrialBreakdown.PRECONDITION, id, false);
         executed.add(id);
-        for (Element s : children(task, "script")) js.eval("js", s.getTextContent());
+        for (Element s : children(task, "script")) eval(s.getTextContent());
         if (isFalse(first(task, "postcondition"))) return breakdown(TrialBreakdown.POSTCONDITION, id, anyRetry());
         return null;
     }
@@ -116,7 +123,7 @@ final class WorldSimulator implements AutoCloseable {
 
     private boolean isFalse(Element condition) {
         if (condition == null || condition.getTextContent().isBlank()) return false;
-        Value v = js.eval("js", "(" + condition.getTextContent() + ")");
+        Value v = eval("(" + condition.getTextContent() + ")");
         if (!v.isBoolean()) throw new IllegalStateException("condition is not boolean: " + condition.getTextContent());
         return !v.asBoolean();
     }
