@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Map;
 import org.reknit.model.Recipe;
 import org.reknit.model.Script;
+import org.reknit.model.SourceLocation;
 import org.reknit.model.Step;
 import org.reknit.model.TaskClass;
 import org.reknit.model.TaskModel;
@@ -18,33 +19,38 @@ import org.reknit.model.TaskRef;
  */
 final class TaskRefResolver {
     private final Map<String, TaskModel> byUri = new HashMap<>();
+    private final Diagnostics diagnostics;
 
-    private TaskRefResolver(List<TaskModel> models) {
+    private TaskRefResolver(List<TaskModel> models, Diagnostics diagnostics) {
+        this.diagnostics = diagnostics;
         for (TaskModel m : models) byUri.putIfAbsent(m.about(), m);
     }
 
     static List<TaskModel> resolve(List<TaskModel> models, Diagnostics diagnostics) {
-        TaskRefResolver r = new TaskRefResolver(models);
+        TaskRefResolver r = new TaskRefResolver(models, diagnostics);
         List<TaskModel> out = new ArrayList<>();
         for (TaskModel m : models) out.add(r.model(m));
         return out;
     }
 
-    /** The canonical reference, or the reference itself. */
-    TaskRef canonical(TaskRef ref) {
+    /** The canonical reference, or the reference itself (an ambiguous abbreviation is reported). */
+    private TaskRef canonical(TaskRef ref, SourceLocation at) {
         if (ref == null) return null;
         TaskModel target = byUri.get(ref.modelUri());
         if (target == null || target.task(ref.id()) != null) return ref;
         String dollar = ref.id().replace('.', '$');
-        TaskRef found = null;
+        List<TaskRef> found = new ArrayList<>();
         for (TaskClass t : target.tasks()) {
             String id = t.id();
-            if (id.equals(dollar) || id.endsWith("." + dollar)) {
-                if (found != null) return ref;
-                found = t.ref();
-            }
+            if (id.equals(dollar) || id.endsWith("." + dollar)) found.add(t.ref());
         }
-        return found == null ? ref : found;
+        if (found.size() == 1) return found.get(0);
+        if (found.size() > 1) {
+            diagnostics.error(at, "'" + ref.id() + "' is ambiguous in model '" + ref.modelUri() + "': it could mean "
+                    + String.join(" or ", found.stream().map(TaskRef::id).toList()) + "; write the full id");
+            return null; // reported here; the meaning check skips a null reference
+        }
+        return ref;
     }
 
     private TaskModel model(TaskModel m) {
@@ -62,13 +68,20 @@ final class TaskRefResolver {
 
     private Recipe recipe(Recipe r) {
         List<Step> steps = r.steps().stream()
-                .map(s -> new Step(s.name(), canonical(s.task()), s.minOccurs(), s.maxOccurs(), s.requires(), s.location()))
+                .map(s -> new Step(s.name(), canonical(s.task(), s.location()), s.minOccurs(), s.maxOccurs(), s.requires(),
+                        s.location()))
                 .toList();
-        return new Recipe(r.id(), canonical(r.goal()), r.ordered(), steps, r.applicable(), r.bindings(), r.location());
+        return new Recipe(r.id(), canonical(r.goal(), r.location()), r.ordered(), steps, r.applicable(), r.bindings(),
+                r.location());
     }
 
     private Script script(Script s) {
-        return new Script(s.text(), s.init(), s.tasks().stream().map(this::canonical).toList(), s.models(),
+        List<TaskRef> tasks = new ArrayList<>();
+        for (TaskRef ref : s.tasks()) {
+            TaskRef c = canonical(ref, s.location());
+            if (c != null) tasks.add(c);
+        }
+        return new Script(s.text(), s.init(), tasks, s.models(),
                 s.platform(), s.deviceType(), s.applicable(), s.location());
     }
 }

@@ -155,6 +155,26 @@ class BrokenModelsTest {
     }
 
     @Test
+    void anAmbiguousAbbreviationIsAnError() {
+        String lib = """
+                <taskModel about="urn:lib" xmlns="http://www.cs.wpi.edu/~rich/cetask/cea-2018-ext">
+                  <task id="a.Say$Agent"/>
+                  <task id="b.Say$Agent"/>
+                </taskModel>""";
+        String user = """
+                <taskModel about="urn:user" xmlns="http://www.cs.wpi.edu/~rich/cetask/cea-2018-ext" xmlns:l="urn:lib">
+                  <task id="T"><subtasks id="t1">
+                    <step name="s" task="l:Say.Agent"/>
+                  </subtasks></task>
+                </taskModel>""";
+        LoadResult r = new ModelLoader().loadStrings(List.of(java.util.Map.entry("lib.xml", lib), java.util.Map.entry("user.xml", user)));
+        assertEquals(1, r.errors().size(), () -> r.errors().toString());
+        Diagnostic d = r.errors().get(0);
+        assertEquals(3, d.location().line());
+        assertTrue(d.message().contains("'Say.Agent' is ambiguous") && d.message().contains("a.Say$Agent or b.Say$Agent"), d.message());
+    }
+
+    @Test
     void repeatedMissingModelReferencesPointBackToTheFirst() {
         String xml = """
                 <taskModel about="urn:t" xmlns="http://ce.org/cea-2018" xmlns:m="urn:missing">
