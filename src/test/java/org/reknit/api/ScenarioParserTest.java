@@ -127,6 +127,12 @@ class ScenarioParserTest {
     }
 
     @Test
+    void absurdNestingIsABadFileNotACrash() {
+        ScenarioException e = fails("{\"goal\": \"G\", \"description\": " + "[".repeat(5000) + "]".repeat(5000) + "}");
+        assertTrue(e.problem().startsWith("bad JSON: "), e.getMessage());
+    }
+
+    @Test
     void emptyAndTrailingContentAreErrors() {
         assertAt(fails("  "), 1, 1, "empty");
         assertAt(fails("{\"goal\": \"G\"}\n{}"), 2, 1, "after the end");
