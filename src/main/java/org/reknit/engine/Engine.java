@@ -175,8 +175,9 @@ public final class Engine {
 
     /** Depth first, left to right: the first thing to do at or below {@code n}, which is not finished. */
     private Found visit(Node n) {
-        bindings.applyTaskBindings(n);
         boolean started = n.isStarted();
+        if (!started && n.firstCopy != null) inheritFromFirstCopy(n);
+        bindings.applyTaskBindings(n);
         if (!started && !n.beforeFired) {
             n.beforeFired = true;
             hooks.before(n);
@@ -210,6 +211,22 @@ public final class Engine {
             return decompose(n, recipes);
         }
         return visitChildren(n);
+    }
+
+    /** §1.6: bindings reach only the first copy of a repeated step; later copies receive its input values. */
+    private void inheritFromFirstCopy(Node n) {
+        Object from = n.firstCopy.self();
+        for (String slot : inheritedSlots(n.task())) {
+            Object v = runtime.get(from, slot);
+            if (!runtime.isUndefined(v) && runtime.isUndefined(runtime.get(n.self(), slot))) runtime.put(n.self(), slot, v);
+        }
+    }
+
+    private static List<String> inheritedSlots(TaskClass task) {
+        List<String> out = new ArrayList<>();
+        for (Slot s : task.inputs()) out.add(s.name());
+        out.add("external");
+        return out;
     }
 
     private Found primitive(Node n) {
@@ -268,6 +285,7 @@ public final class Engine {
             for (int i = 0; i < max; i++) {
                 String name = i == 0 ? step.name() : step.name() + "$" + i;
                 Node child = newNode(task, n, name, step, i >= step.minOccurs());
+                if (i > 0) child.firstCopy = mine.get(0);
                 if (recipe.ordered()) {
                     child.predecessors.addAll(previous);
                     child.chained = true;

@@ -44,6 +44,8 @@ public final class Node {
      * predecessors include all the others. Lets {@link #isBlocked()} look at the last one only.
      */
     boolean chained;
+    /** For the copies name$1... of a repeated step, the first copy, whose slot values they receive (§1.6). */
+    Node firstCopy;
     /** Null for a node made outside an engine: nothing is cached. */
     Epoch epoch;
     /** The epoch in which this node was found not blocked; -1 if never. */

@@ -178,6 +178,31 @@ class EngineSemanticsTest {
         }
     }
 
+    @Test
+    void laterCopiesOfARepeatedStepReceiveTheFirstCopysValues() {
+        String body = """
+                <task id="Top">
+                  <input name="n" type="number"/>
+                  <subtasks id="t">
+                    <step name="ask" task="Ask" minOccurs="2" maxOccurs="3"/>
+                    <binding slot="$ask.external" value="true"/>
+                    <binding slot="$ask.n" value="$this.n"/>
+                  </subtasks>
+                </task>
+                <task id="Ask"><input name="n" type="number"/></task>
+                """;
+        try (EngineFixture f = EngineFixture.ofXml(model(body))) {
+            f.start("Top", Map.of("n", "4"));
+            assertInstanceOf(StepResult.Waiting.class, f.run());
+            assertNotNull(f.engine.done("Ask", Map.of()));
+            // The second copy is the user's too, with the same n: it was not executed by the system.
+            StepResult.Waiting w = assertInstanceOf(StepResult.Waiting.class, f.run(), f::tree);
+            assertEquals("Top/ask$1", w.node().path());
+            assertEquals(4.0, f.slot("Top/ask$1", "n"));
+            assertEquals(List.of(), f.executedTasks());
+        }
+    }
+
     // ------------------------------------------------------------ §1.5 bindings
 
     private static final String DEFAULTS = """
