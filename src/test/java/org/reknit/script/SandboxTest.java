@@ -128,6 +128,16 @@ class SandboxTest {
     }
 
     @Test
+    void aLoopInAPromiseJobIsStoppedWithinItsCall() {
+        try (GraalScriptRuntime quick = new GraalScriptRuntime(new ScriptPolicy(false, Duration.ofMillis(200)))) {
+            ScriptFailure f = assertThrows(ScriptFailure.class,
+                    () -> quick.runGlobal("Promise.resolve().then(function () { while (true) {} });", "later"));
+            assertEquals(ScriptFailure.Reason.TIMEOUT, f.reason());
+            assertEquals(Truth.TRUE, quick.condition(quick.compile("true", ScriptMode.EXPRESSION, List.of(), "ok")));
+        }
+    }
+
+    @Test
     void shortCallsAreNeverStoppedByAnEarlierDeadline() {
         // The budget is generous so that only a ticket mix-up, never a slow shared machine, can fail this.
         try (GraalScriptRuntime quick = new GraalScriptRuntime(new ScriptPolicy(false, Duration.ofMillis(1000)))) {
