@@ -40,7 +40,8 @@ final class GroundTask {
         this.idByKey = new HashMap<>();
         Map<String, List<Integer>> byIndicator = new LinkedHashMap<>();
         for (int i = 0; i < atoms.size(); i++) {
-            idByKey.put(atoms.get(i).toString(), i);
+            // keyed as Prolog spells the atom, so that 2.50 in the state and 2.5 in a goal are one fluent
+            idByKey.put(PrologTerms.key(PrologTerms.atom(atoms.get(i))), i);
             byIndicator.computeIfAbsent(atoms.get(i).indicator(), k -> new ArrayList<>()).add(i);
         }
         this.idsByIndicator = new HashMap<>();
@@ -142,7 +143,7 @@ final class GroundTask {
             Term t = pattern.args().get(i);
             String value = ground.args().get(i);
             if (t instanceof Term.Constant c) {
-                if (!c.name().equals(value)) return false;
+                if (!PrologTerms.sameConstant(c.name(), value)) return false;
             } else if (t instanceof Term.Variable v) {
                 String old = binding.putIfAbsent(v.name(), value);
                 if (old != null && !old.equals(value)) return false;

@@ -120,7 +120,7 @@ public final class PlanValidator {
         }
 
         private static boolean sameConstant(String a, String b) {
-            return a.equals(b);
+            return PrologTerms.sameConstant(a, b);
         }
     }
 }

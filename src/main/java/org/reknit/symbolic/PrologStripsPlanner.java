@@ -172,8 +172,10 @@ public final class PrologStripsPlanner implements Planner {
             engine.getTheoryManager().abolish(new Struct("/", new Struct(indicator.substring(0, slash)),
                     new Int(Integer.parseInt(indicator.substring(slash + 1)))));
         }
-        for (Struct clause : theory.clauses()) engine.getTheoryManager().assertZ(clause, true, null, false);
+        // recorded first, so that a failure half-way leaves nothing the next call would not abolish
         installed = new ArrayList<>(theory.indicators());
+        installedText = List.of();
+        for (Struct clause : theory.clauses()) engine.getTheoryManager().assertZ(clause, true, null, false);
         installedText = text;
     }
 

@@ -22,6 +22,12 @@ final class PrologTerms {
         return new Struct(symbol);
     }
 
+    /** Whether two symbols name the same constant: equal text, or equal numbers ({@code 2.50} and {@code 2.5}). */
+    static boolean sameConstant(String a, String b) {
+        if (a.equals(b)) return true;
+        return isNumber(a) && isNumber(b) && constant(a).isEqual(constant(b));
+    }
+
     static boolean isNumber(String symbol) {
         return LONG.matcher(symbol).matches() || REAL.matcher(symbol).matches();
     }

@@ -251,4 +251,38 @@ class PrologStripsPlannerTest {
                 base.initial(), base.goal(), "", Set.of());
         assertEquals(plan(base).statesGenerated(), plan(noisy).statesGenerated());
     }
+
+    @Test
+    void zeroLengthBoundStillRecognisesAGoalThatHolds() {
+        PlanningProblem holds = Strips.problem(Strips.objects("Door door1"), Problems.doorOperators(), "open(door1)",
+                "open(door1)");
+        assertPlan("[]", planner.plan(holds, new PlannerBounds(0, 100, 1_000)));
+        assertEquals(Status.LIMIT_LENGTH, planner.plan(Problems.door(), new PlannerBounds(0, 100, 1_000)).status());
+    }
+
+    @Test
+    void twoInstancesAgreeAndMayRunInParallel() throws Exception {
+        PrologStripsPlanner other = new PrologStripsPlanner();
+        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(2);
+        try {
+            java.util.concurrent.Future<PlanResult> a = pool.submit(() -> planner.plan(Problems.blocks(4)));
+            java.util.concurrent.Future<PlanResult> b = pool.submit(() -> other.plan(Problems.blocks(4)));
+            assertEquals(a.get().plan(), b.get().plan());
+            assertEquals(8, a.get().plan().size());
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    @Test
+    void realNumbersMatchWhateverTheirSpelling() {
+        PlanningProblem p = Strips.problem(Strips.objects("Level 2.50 3"),
+                List.of(Strips.op("up", "a:Level b:Level", "level(?a)", "level(?b)", "level(?a)")),
+                "level(2.50)", "level(3)");
+        assertPlan("[up(2.50,3)]", plan(p));
+        PlanningProblem back = Strips.problem(Strips.objects("Level 2.50 3"),
+                List.of(Strips.op("up", "a:Level b:Level", "level(?a)", "level(?b)", "level(?a)")),
+                "level(3)", "level(2.5)");
+        assertPlan("[up(3,2.50)]", plan(back));
+    }
 }
