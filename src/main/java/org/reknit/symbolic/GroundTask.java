@@ -102,6 +102,26 @@ final class GroundTask {
         return new GroundTask(List.copyOf(atoms), initial, List.copyOf(operators), reached, deletable);
     }
 
+    /** A goal of ground fluent literals only, as ids (the Java fast path of the goal test); null otherwise. */
+    record FluentGoal(int[] pos, int[] neg) { }
+
+    FluentGoal fluentGoal(List<Literal> goal, Vocabulary vocabulary) {
+        List<Integer> pos = new ArrayList<>();
+        List<Integer> neg = new ArrayList<>();
+        for (Literal l : goal) {
+            if (!vocabulary.isFluent(l.atom().indicator()) || !isGround(l.atom())) return null;
+            int id = id(PrologTerms.key(PrologTerms.atom(groundGoalAtom(l.atom()))));
+            if (l.positive()) {
+                if (id < 0) return null; // never true: leave it to the general test (relaxed reachability says so first)
+                pos.add(id);
+            } else if (id >= 0) {
+                neg.add(id);
+            }
+        }
+        return new FluentGoal(pos.stream().mapToInt(Integer::intValue).toArray(),
+                neg.stream().mapToInt(Integer::intValue).toArray());
+    }
+
     /**
      * Why the goal cannot be reached even with deletes ignored, or null when it might be. Only fluent
      * literals are judged; derived predicates and builtins are assumed reachable.

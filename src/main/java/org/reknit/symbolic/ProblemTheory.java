@@ -25,7 +25,9 @@ final class ProblemTheory {
     static ProblemTheory of(PlanningProblem problem, Vocabulary vocabulary, GroundTask task) {
         ProblemTheory theory = new ProblemTheory();
         Var state = new Var("S");
-        theory.add(PrologTerms.clause(new Struct("goal", state), goalBody(problem.goal(), vocabulary, state)));
+        Term goalBody = task.fluentGoal(problem.goal(), vocabulary) != null ? new Struct("rk_goal", state)
+                : goalBody(problem.goal(), vocabulary, state);
+        theory.add(PrologTerms.clause(new Struct("goal", state), goalBody));
         List<GroundOperator> ops = task.operators();
         for (int i = 0; i < ops.size(); i++) {
             if (ops.get(i).prologPre().isEmpty()) continue;

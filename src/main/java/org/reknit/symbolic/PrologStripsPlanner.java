@@ -84,7 +84,7 @@ public final class PrologStripsPlanner implements Planner {
         }
         install(ProblemTheory.of(problem, vocabulary, task));
         long deadline = start + TimeUnit.MILLISECONDS.toNanos(bounds.timeoutMillis());
-        library.begin(task, bounds.maxStates(), deadline);
+        library.begin(task, task.fluentGoal(problem.goal(), vocabulary), bounds.maxStates(), deadline);
         long id = ++searchId;
         synchronized (haltLock) {
             haltable = id;

@@ -31,6 +31,7 @@ public final class StripsSearchLibrary extends Library {
     private transient volatile Stop stop = Stop.NONE;
     private transient Struct[] atomTerms;
     private transient List<Term> nextLayer = new ArrayList<>();
+    private transient GroundTask.FluentGoal fluentGoal;
 
     @Override
     public String getName() {
@@ -38,8 +39,9 @@ public final class StripsSearchLibrary extends Library {
     }
 
     /** Starts a search: forgets the previous one, installs the task's initial state as handle 0. */
-    void begin(GroundTask newTask, int newMaxStates, long newDeadlineNanos) {
+    void begin(GroundTask newTask, GroundTask.FluentGoal goal, int newMaxStates, long newDeadlineNanos) {
         task = newTask;
+        fluentGoal = goal;
         states = new ArrayList<>();
         visited = new HashMap<>();
         parent = new int[64];
@@ -143,6 +145,12 @@ public final class StripsSearchLibrary extends Library {
         Struct list = PrologTerms.list(nextLayer);
         nextLayer = new ArrayList<>();
         return unify(layer, list);
+    }
+
+    /** The goal test when the goal is ground fluent literals only (the theory's goal/1 then calls this). */
+    public boolean rk_goal_1(Term s) {
+        BitSet st = state(s);
+        return holdsAll(st, fluentGoal.pos()) && holdsNone(st, fluentGoal.neg());
     }
 
     public boolean rk_holds_2(Term s, Term atom) {

@@ -17,6 +17,7 @@
 %   rk_next(S, I, S2)       S2 = result of action I in S if that state is new (it joins the next
 %                           layer); fails on a duplicate; S2 = stop once a bound (states, time) is hit
 %   rk_take_layer(L)        L = the states generated since the last call, in generation order
+%   rk_goal(S)              the goal holds in S (used by goal/1 when the goal is ground fluents only)
 %   rk_holds(S, A)          ground fluent A is true in S
 %   rk_atoms(S, A, L)       L = the true atoms of S with A's predicate (for non-ground tests)
 %
