@@ -41,7 +41,7 @@ final class Splicer {
         }
         List<Node> superseded = supersedeBetween(goal, broken, target, repair);
         if (broken.parent() != null) surgery.clearFailure(broken.parent());
-        return switch (c.kind()) {
+        Result r = switch (c.kind()) {
             case PRECONDITION -> new Result(target, "before", surgery.insertBefore(target, plan, repair, nesting), superseded);
             case APPLICABILITY -> {
                 List<Node> made = surgery.insertBefore(target, plan, repair, nesting);
@@ -49,13 +49,28 @@ final class Splicer {
                 yield new Result(target, "before", made, superseded);
             }
             case POSTCONDITION -> {
+                Set<Node> before = new HashSet<>();
+                for (Node child : target.children()) if (child.isSuperseded()) before.add(child);
                 List<Node> made = surgery.replaceRest(target, plan, repair, nesting);
                 for (Node child : target.children()) {
-                    if (child.isSuperseded() && !superseded.contains(child)) superseded.add(child);
+                    // only what this repair superseded, not what an earlier one did
+                    if (child.isSuperseded() && !before.contains(child) && !superseded.contains(child)) superseded.add(child);
                 }
                 yield new Result(target, "within", made, superseded);
             }
         };
+        // The tree shows every step that will not run now as superseded, the broken one included, though
+        // the report lists only the topmost of them.
+        for (Node n : superseded) supersedeBelow(n, repair);
+        return r;
+    }
+
+    private void supersedeBelow(Node n, int repair) {
+        for (Node c : n.children()) {
+            if (c.isFinished()) continue;
+            surgery.supersede(c, repair);
+            supersedeBelow(c, repair);
+        }
     }
 
     /**

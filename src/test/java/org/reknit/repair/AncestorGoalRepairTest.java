@@ -86,4 +86,49 @@ class AncestorGoalRepairTest {
             assertTrue(f.engine.goal().children().get(0).children().get(0).isRepairStep());
         }
     }
+    /** The goal is two levels up: the steps of the superseded middle task are shown superseded too. */
+    @Test
+    void stepsBelowASupersededTaskAreSupersededAndTheReportListsTheTopOne() {
+        String xml = """
+                <taskModel about="urn:t" xmlns="http://ce.org/cea-2018" xmlns:s="urn:reknit:symbolic:1">
+                  <script init="true">
+                    function Room(n) { this.name = n; }
+                    var world = { rooms: { hall: new Room("hall"), lab: new Room("lab") }, lift: { working: true } };
+                    world.robot = { room: world.rooms.hall };
+                  </script>
+                  <s:world>
+                    <s:objects type="Room" from="world.rooms"/>
+                    <s:fluent atom="at(robot, R:Room)" probe="world.robot.room === R"/>
+                  </s:world>
+                  <task id="Reach">
+                    <postcondition s:strips="at(robot, lab)">world.robot.room === world.rooms.lab</postcondition>
+                    <subtasks id="reach"><step name="ride" task="Ride"/></subtasks>
+                  </task>
+                  <task id="Ride">
+                    <subtasks id="ride"><step name="take" task="TakeLift"/><step name="up" task="RideUp"/></subtasks>
+                  </task>
+                  <task id="TakeLift"><precondition>world.lift.working</precondition></task>
+                  <task id="RideUp"><script>world.robot.room = world.rooms.lab;</script></task>
+                  <task id="Walk">
+                    <input name="from" type="Room"/>
+                    <input name="to" type="Room"/>
+                    <precondition s:strips="at(robot, ?from)">world.robot.room === $this.from</precondition>
+                    <postcondition s:strips="at(robot, ?to), not at(robot, ?from)">world.robot.room === $this.to</postcondition>
+                    <script>world.robot.room = $this.to;</script>
+                  </task>
+                </taskModel>
+                """;
+        try (RepairFixture f = RepairFixture.xml(xml, RepairOptions.defaults()).before("TakeLift", "world.lift.working = false;", 1)) {
+            f.start("Reach", java.util.Map.of());
+            assertEquals("succeeded", f.run(), () -> TreePrinter.print(f.engine.goal()));
+            RepairAttempt a = f.repairer.attempts().get(0);
+            assertEquals("Reach", a.used().task().id());
+            assertEquals(2, a.used().distance());
+            var ride = f.engine.goal().children().get(0);
+            assertEquals(List.of(ride), a.superseded());
+            assertEquals(List.of(NodeStatus.SUPERSEDED, NodeStatus.SUPERSEDED),
+                    ride.children().stream().map(org.reknit.engine.Node::status).toList(), () -> TreePrinter.print(f.engine.goal()));
+            assertEquals(List.of("Walk"), f.executed());
+        }
+    }
 }
