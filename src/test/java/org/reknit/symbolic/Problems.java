@@ -80,4 +80,10 @@ public final class Problems {
         return new PlanningProblem(p.objectsByType(), p.operators(), p.initial(), Strips.literals("passable(door1)"),
                 "passable(D) :- open(D), \\+ locked(D).", Set.of("passable/1"));
     }
+
+    /** Two locked doors; some door must be open while no door is locked (existential and negative-only variables). */
+    public static PlanningProblem existentialDoors() {
+        return Strips.problem(Strips.objects("Door door1 door2"), doorOperators(), "locked(door1), locked(door2)",
+                "open(D), not locked(E)");
+    }
 }

@@ -48,6 +48,8 @@ public final class PlannerBenchmark {
         out.put("blocks4", Problems.blocks(4));
         out.put("blocks5", Problems.blocks(5));
         out.put("rooms", Problems.rooms());
+        out.put("derived", Problems.derivedDoor());
+        out.put("exists", Problems.existentialDoors());
         PrologStripsPlanner planner = new PrologStripsPlanner();
         int picked = 0;
         for (long seed = 0; picked < 4 && seed < 10_000; seed++) {
