@@ -92,7 +92,13 @@ public final class RunCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         // tuProlog's first engine takes a few hundred ms to start: start it on the other core while models load.
         CompletableFuture<Planner> warmPlanner = CompletableFuture.supplyAsync(PrologStripsPlanner::new);
-        LoadResult loaded = new ModelValidation().validate(models);
+        try (ScriptRuntime checker = new GraalScriptRuntime(ScriptPolicy.sandboxed())) {
+            return call(out, err, warmPlanner, checker);
+        }
+    }
+
+    private int call(PrintWriter out, PrintWriter err, CompletableFuture<Planner> warmPlanner, ScriptRuntime checker) {
+        LoadResult loaded = ModelValidation.validate(models, checker);
         if (!loaded.ok()) {
             DiagnosticPrinter.printText(loaded.diagnostics(), err);
             return ExitCodes.BAD_INPUT;
@@ -111,7 +117,7 @@ public final class RunCommand implements Callable<Integer> {
             err.println("reknit run: say which task to run: --goal TASK, or a --scenario file with a \"goal\"");
             return ExitCodes.BAD_INPUT;
         }
-        List<String> problems = checkScenario(scenario, loaded);
+        List<String> problems = checkScenario(scenario, loaded, checker);
         if (!problems.isEmpty()) {
             problems.forEach(err::println);
             return ExitCodes.BAD_INPUT;
@@ -163,7 +169,7 @@ public final class RunCommand implements Callable<Integer> {
         return s;
     }
 
-    private static List<String> checkScenario(Scenario scenario, LoadResult loaded) {
+    private static List<String> checkScenario(Scenario scenario, LoadResult loaded, ScriptRuntime runtime) {
         List<String> ids = new java.util.ArrayList<>();
         java.util.Set<String> known = new java.util.HashSet<>();
         for (TaskClass t : loaded.modelSet().tasks()) {
@@ -171,9 +177,15 @@ public final class RunCommand implements Callable<Integer> {
             known.add(t.id());
             known.add(t.ref().qualified());
         }
-        try (ScriptRuntime runtime = new GraalScriptRuntime(ScriptPolicy.sandboxed())) {
-            return ScenarioChecker.check(scenario, known::contains, ids, runtime);
-        }
+        java.util.function.Function<String, java.util.Collection<String>> inputsOf = id -> {
+            for (TaskClass t : loaded.modelSet().tasks()) {
+                if (t.id().equals(id) || t.ref().qualified().equals(id)) {
+                    return t.inputs().stream().map(org.reknit.model.Slot::name).toList();
+                }
+            }
+            return null;
+        };
+        return ScenarioChecker.check(scenario, known::contains, ids, inputsOf, runtime);
     }
 
     private RunOptions options(Scenario scenario) {

@@ -11,6 +11,7 @@ import org.reknit.engine.EngineOptions;
 import org.reknit.model.load.LoadResult;
 import org.reknit.model.load.ModelLoader;
 import org.reknit.repair.RepairAttempt;
+import org.reknit.symbolic.PlannerBounds;
 import org.reknit.symbolic.PrologStripsPlanner;
 
 /**
@@ -19,11 +20,14 @@ import org.reknit.symbolic.PrologStripsPlanner;
  * the candidate solve rate). The planner stays warm across the trials of one runner.
  */
 final class PipelineTrialRunner implements TrialRunner {
-    private final MemoizingPlanner planner = new MemoizingPlanner(new PrologStripsPlanner());
+    /** Bounds of the survey calls made after the repair is decided. */
+    static final PlannerBounds SURVEY_BOUNDS = new PlannerBounds(8, 2_000, 250);
+
+    private final SurveyPlanner planner = new SurveyPlanner(new PrologStripsPlanner(), SURVEY_BOUNDS);
 
     @Override
     public TrialOutcome run(GeneratedTrial trial, ExperimentBounds bounds) {
-        planner.forget();
+        planner.reset();
         LoadResult loaded = new ModelLoader().loadString(trial.name() + ".xml", trial.modelXml());
         if (!loaded.ok()) return TrialOutcome.failed("the generated model does not load: " + loaded.errors().get(0));
         Scenario scenario = ScenarioParser.parse(trial.name() + ".scenario.json", trial.scenarioJson());
@@ -31,7 +35,8 @@ final class PipelineTrialRunner implements TrialRunner {
                 bounds.maxPlanLength(), bounds.maxStates(), bounds.plannerTimeoutMillis());
         RunOptions defaults = RunOptions.defaults();
         // Large shapes have tens of thousands of tasks: the step bound is there to end loops, not big trees.
-        RunOptions options = new RunOptions(defaults.trustScripts(), defaults.scriptTimeout(), repair,
+        // Big generated worlds make init scripts long, and the machine may be shared: scripts get more time.
+        RunOptions options = new RunOptions(defaults.trustScripts(), java.time.Duration.ofSeconds(20), repair,
                 new EngineOptions(null, null, 50 * Math.max(1000, trial.taskCount()), 10), true);
         try (Session session = Session.open(loaded, scenario, options, planner)) {
             RunReport report = session.run();
@@ -42,7 +47,7 @@ final class PipelineTrialRunner implements TrialRunner {
             TrialBreakdown kind = TrialBreakdown.fromLabel(first.breakdown().kind().label());
             return new TrialOutcome(kind, first.repaired(), report.achieved(), first.candidates(), first.candidatesSolved(),
                     first.used() == null ? null : first.used().distance(), first.plan().size(), first.superseded().size(),
-                    first.micros() / 1000.0, null);
+                    (first.micros() - planner.surveyMicros()) / 1000.0, null);
         } catch (RunSetupException e) {
             return TrialOutcome.failed(e.getMessage());
         }

@@ -12,32 +12,57 @@ import org.reknit.symbolic.PlanningProblem;
 import org.reknit.symbolic.SymbolicState;
 
 /**
- * Answers a goal asked again from the same state without planning again. Asking every candidate (the
- * candidate solve rate) repeats many goals: synthetic trees reuse facts across conditions. The operators
- * of one trial never change, so {@link #forget()} between trials is enough.
+ * The planner of a trial. Until a usable plan is found it plans exactly as a run would; after that the
+ * repair is decided and the remaining calls only survey the candidates (the candidate solve rate), so
+ * they get the smaller {@code surveyBounds}: a candidate the survey gives up on counts as unsolved. A goal
+ * asked again from the same state is answered from memory (synthetic trees reuse facts across conditions).
  */
-final class MemoizingPlanner implements Planner {
+final class SurveyPlanner implements Planner {
     private record Key(SymbolicState state, List<Literal> goal, PlannerBounds bounds) { }
 
     private final Planner planner;
+    private final PlannerBounds surveyBounds;
     private final Map<Key, PlanResult> answers = new HashMap<>();
+    private boolean surveying;
+    private long decisionMicros;
+    private long surveyMicros;
 
-    MemoizingPlanner(Planner planner) {
+    SurveyPlanner(Planner planner, PlannerBounds surveyBounds) {
         this.planner = planner;
+        this.surveyBounds = surveyBounds;
     }
 
     @Override
     public PlanResult plan(PlanningProblem problem, PlannerBounds bounds) {
-        Key key = new Key(problem.initial(), problem.goal(), bounds);
-        PlanResult known = answers.get(key);
-        if (known != null) return known;
-        PlanResult result = planner.plan(problem, bounds);
-        // A time-bounded answer depends on the moment; keep only answers that do not.
-        if (result.status() != PlanResult.Status.LIMIT_TIME) answers.put(key, result);
+        PlannerBounds used = surveying ? tighter(bounds, surveyBounds) : bounds;
+        Key key = new Key(problem.initial(), problem.goal(), used);
+        PlanResult result = answers.get(key);
+        if (result == null) {
+            result = planner.plan(problem, used);
+            // A time-bounded answer depends on the moment; keep only answers that do not.
+            if (result.status() != PlanResult.Status.LIMIT_TIME) answers.put(key, result);
+        }
+        if (surveying) surveyMicros += result.micros();
+        else decisionMicros += result.micros();
+        if (result.found() && !result.plan().isEmpty()) surveying = true;
         return result;
     }
 
-    void forget() {
+    /** Starts a new trial: nothing remembered, not surveying. */
+    void reset() {
         answers.clear();
+        surveying = false;
+        decisionMicros = 0;
+        surveyMicros = 0;
+    }
+
+    /** Planner time spent after the repair was decided, on the survey only. */
+    long surveyMicros() {
+        return surveyMicros;
+    }
+
+    private static PlannerBounds tighter(PlannerBounds a, PlannerBounds b) {
+        return new PlannerBounds(Math.min(a.maxPlanLength(), b.maxPlanLength()), Math.min(a.maxStates(), b.maxStates()),
+                Math.min(a.timeoutMillis(), b.timeoutMillis()));
     }
 }
