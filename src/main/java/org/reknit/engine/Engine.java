@@ -386,8 +386,9 @@ public final class Engine {
         cloneModifiedInputs(n);
         boolean ran = false;
         String scriptFailure = null;
+        // CETask uses the first candidate only; when its applicability is false the task occurs without a script.
         for (Script s : groundingScripts.candidates(n.task())) {
-            if (s.applicable() != null && !s.applicable().isBlank() && scriptDisabled(n, s)) continue;
+            if (s.applicable() != null && !s.applicable().isBlank() && scriptDisabled(n, s)) break;
             try {
                 CompiledScript cs = runtime.compile(s.text(), ScriptMode.PROGRAM, THIS_ONLY,
                         s.location() + ": grounding script of " + n.taskId());

@@ -359,11 +359,17 @@ class EngineSemanticsTest {
             <script init="true">var ran = [];</script>
             <task id="Act">
               <script platform="web">ran.push('web');</script>
-              <script applicable="false">ran.push('disabled');</script>
+              <script deviceType="phone">ran.push('phone');</script>
               <script>ran.push('plain');</script>
             </task>
+            <task id="Gated">
+              <script applicable="ran.length > 0">ran.push('gated');</script>
+              <script>ran.push('never: only the first candidate counts');</script>
+            </task>
             <task id="Other"/>
+            <task id="Lonely"/>
             <script task="Other">ran.push('toplevel');</script>
+            <script>ran.push('global');</script>
             """;
 
     private static String runWith(EngineOptions options, String goal) {
@@ -374,15 +380,21 @@ class EngineSemanticsTest {
             e.runInitScripts();
             e.start(loaded.modelSet().findById(goal), Map.of());
             for (int i = 0; i < 10 && !e.goal().isFinished(); i++) e.step();
+            assertEquals(NodeStatus.DONE, e.goal().status());
             return (String) rt.toJava(rt.evalGlobal("ran.join(',')", "test"));
         }
     }
 
     @Test
-    void theGroundingScriptIsChosenByPlatformAndApplicability() {
+    void theGroundingScriptIsChosenByPlatformDeviceTypeAndApplicability() {
+        // A script naming no platform or device type matches any; the first candidate wins (CETask Task.getScript).
         assertEquals("plain", runWith(EngineOptions.defaults(), "Act"));
         assertEquals("web", runWith(new EngineOptions("web", null, 100, 10), "Act"));
+        assertEquals("phone", runWith(new EngineOptions("tv", "phone", 100, 10), "Act"));
+        // The first candidate's applicability is false: the task occurs without any script.
+        assertEquals("", runWith(EngineOptions.defaults(), "Gated"));
         assertEquals("toplevel", runWith(EngineOptions.defaults(), "Other"));
+        assertEquals("global", runWith(EngineOptions.defaults(), "Lonely"));
     }
 
     // ------------------------------------------------------------ §1.7 @authorized
