@@ -11,6 +11,7 @@ import org.reknit.engine.EngineOptions;
 import org.reknit.model.load.LoadResult;
 import org.reknit.model.load.ModelLoader;
 import org.reknit.repair.RepairAttempt;
+import org.reknit.repair.RepairEvents;
 import org.reknit.symbolic.PlannerBounds;
 import org.reknit.symbolic.PrologStripsPlanner;
 
@@ -39,6 +40,9 @@ final class PipelineTrialRunner implements TrialRunner {
         RunOptions options = new RunOptions(defaults.trustScripts(), java.time.Duration.ofSeconds(20), repair,
                 new EngineOptions(null, null, 50 * Math.max(1000, trial.taskCount()), 10), true);
         try (Session session = Session.open(loaded, scenario, options, planner)) {
+            session.subscribe(e -> {
+                if (e instanceof RepairEvents.RepairStarted) planner.repairStarted();
+            });
             RunReport report = session.run();
             if (session.repairs().isEmpty()) {
                 return new TrialOutcome(TrialBreakdown.NONE, false, report.achieved(), 0, 0, null, 0, 0, 0, null);

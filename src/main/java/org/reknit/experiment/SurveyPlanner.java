@@ -48,6 +48,11 @@ final class SurveyPlanner implements Planner {
         return result;
     }
 
+    /** A new repair begins: its calls decide again until it finds a plan. */
+    void repairStarted() {
+        surveying = false;
+    }
+
     /** Starts a new trial: nothing remembered, not surveying. */
     void reset() {
         answers.clear();
