@@ -59,6 +59,29 @@ public final class PrologStripsPlanner implements Planner {
         }
     }
 
+    /**
+     * Plans a built-in one-door problem, so that class loading and tuProlog's first solve (about 1 s in a
+     * fresh JVM) are paid now rather than at the first breakdown. Returns this planner.
+     */
+    public PrologStripsPlanner warmUp() {
+        org.reknit.model.Term d = new org.reknit.model.Term.SlotRef("d");
+        org.reknit.model.Atom locked = new org.reknit.model.Atom("locked", List.of(d));
+        org.reknit.model.Atom open = new org.reknit.model.Atom("open", List.of(d));
+        List<OperatorSchema> ops = List.of(
+                new OperatorSchema("unlock", List.of(new Parameter("d", "Door")),
+                        List.of(new org.reknit.model.Literal(true, locked)), List.of(), List.of(locked)),
+                new OperatorSchema("open", List.of(new Parameter("d", "Door")),
+                        List.of(new org.reknit.model.Literal(false, locked), new org.reknit.model.Literal(false, open)),
+                        List.of(open), List.of()));
+        org.reknit.model.Atom goal = new org.reknit.model.Atom("open",
+                List.of(new org.reknit.model.Term.Constant("door1")));
+        PlanResult r = plan(new PlanningProblem(java.util.Map.of("Door", List.of("door1")), ops,
+                SymbolicState.of(GroundAtom.of("locked", "door1")), List.of(new org.reknit.model.Literal(true, goal)),
+                "", Set.of()), PlannerBounds.DEFAULT);
+        if (!r.found() || r.plan().size() != 2) throw new IllegalStateException("planner warm-up failed: " + r);
+        return this;
+    }
+
     static String baseTheoryText() {
         try (InputStream in = PrologStripsPlanner.class.getResourceAsStream(THEORY_RESOURCE)) {
             if (in == null) throw new IllegalStateException("missing resource " + THEORY_RESOURCE);

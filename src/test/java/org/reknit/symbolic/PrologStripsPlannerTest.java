@@ -285,4 +285,10 @@ class PrologStripsPlannerTest {
                 "level(3)", "level(2.5)");
         assertPlan("[up(3,2.50)]", plan(back));
     }
+
+    @Test
+    void warmUpLeavesThePlannerReadyForAnyProblem() {
+        assertEquals(planner, planner.warmUp());
+        assertPlan("[goto(hall,kitchen), goto(kitchen,lab), take(box,lab)]", plan(Problems.rooms()));
+    }
 }

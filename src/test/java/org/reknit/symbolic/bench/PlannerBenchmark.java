@@ -69,9 +69,12 @@ public final class PlannerBenchmark {
         long built = System.nanoTime();
         PlanResult r = planner.plan(Problems.door(), BOUNDS);
         long done = System.nanoTime();
-        System.out.printf(Locale.ROOT, "cold\tjvm_uptime_ms=%d\tnew_planner_ms=%.1f\tfirst_plan_ms=%.1f\ttotal_ms=%.1f\t%s%n",
+        PlanResult second = planner.plan(Problems.doors(2), BOUNDS);
+        long secondDone = System.nanoTime();
+        System.out.printf(Locale.ROOT, "cold\tjvm_uptime_ms=%d\tnew_planner_ms=%.1f\tfirst_plan_ms=%.1f\ttotal_ms=%.1f"
+                        + "\tnext_plan_doors2_ms=%.1f\t%s%n",
                 ManagementFactory.getRuntimeMXBean().getUptime(), (built - start) / 1e6, (done - built) / 1e6,
-                (done - start) / 1e6, r.plan());
+                (done - start) / 1e6, (secondDone - done) / 1e6, r.plan() + " " + second.plan().size());
     }
 
     private static void warm(int doorRuns) {
