@@ -334,7 +334,7 @@ public final class Engine {
             }
             prefix = false;
             if (c.isBlocked()) continue;
-            if (c.isOptionalStep() && !c.isStarted()) continue;
+            if (declined(c)) continue;
             Found f = visit(c);
             if (f instanceof Found.Execute || f instanceof Found.Progress) return f;
             if (f instanceof Found.Stuck && stuck == null) stuck = f;
@@ -346,11 +346,20 @@ public final class Engine {
         return NOTHING;
     }
 
+    /**
+     * An optional step nobody started, which the autonomous agent declines (Disco asks first). CETask's
+     * Plan.isOptional: a step whose precondition is true is not optional any more, so it is done.
+     */
+    private boolean declined(Node c) {
+        if (!c.isOptionalStep() || c.isStarted()) return false;
+        return conditions.evaluate(c, c.task().precondition(), null) != Truth.TRUE;
+    }
+
     private static boolean requiredChildrenDone(Node n) {
         for (Node c : n.decomposition.children()) {
             NodeStatus s = c.status();
             if (s.isDone() || s == NodeStatus.PASSED || s == NodeStatus.SUPERSEDED || s == NodeStatus.RETRIED) continue;
-            if (c.isOptionalStep() && !c.isStarted()) continue;
+            if (c.isOptionalStep() && !c.isStarted() && c.evaluated(Condition.Kind.PRECONDITION) != Truth.TRUE) continue;
             return false;
         }
         return true;

@@ -160,6 +160,30 @@ class EngineSemanticsTest {
     }
 
     @Test
+    void anOptionalStepWhosePreconditionIsTrueIsNotOptionalAndRuns() {
+        String body = """
+                <script init="true">var w = { wanted: true };</script>
+                <task id="Top">
+                  <subtasks id="t">
+                    <step name="wanted" task="Wanted" minOccurs="0"/>
+                    <step name="unknown" task="Unknown" minOccurs="0"/>
+                    <step name="last" task="Last"/>
+                  </subtasks>
+                </task>
+                <task id="Wanted"><precondition>w.wanted</precondition></task>
+                <task id="Unknown"><precondition>undefined</precondition></task>
+                <task id="Last"/>
+                """;
+        try (EngineFixture f = EngineFixture.ofXml(model(body))) {
+            f.start("Top");
+            assertEquals(new StepResult.Finished(true), f.run(), f::tree);
+            // CETask's Plan.isOptional: optional only while the precondition is not true.
+            assertEquals(List.of("Wanted", "Last"), f.executedTasks());
+            assertEquals(NodeStatus.PASSED, f.node("Top/unknown").status());
+        }
+    }
+
+    @Test
     void unorderedStepsFollowOnlyTheirRequires() {
         String body = """
                 <task id="Top">
