@@ -51,7 +51,7 @@ final class PipelineTrialRunner implements TrialRunner {
             TrialBreakdown kind = TrialBreakdown.fromLabel(first.breakdown().kind().label());
             return new TrialOutcome(kind, first.repaired(), report.achieved(), first.candidates(), first.candidatesSolved(),
                     first.used() == null ? null : first.used().distance(), first.plan().size(), first.superseded().size(),
-                    (first.micros() - planner.surveyMicros()) / 1000.0, null);
+                    (first.micros() - planner.firstRepairSurveyMicros()) / 1000.0, null);
         } catch (RunSetupException e) {
             return TrialOutcome.failed(e.getMessage());
         }

@@ -26,6 +26,8 @@ final class SurveyPlanner implements Planner {
     private boolean surveying;
     private long decisionMicros;
     private long surveyMicros;
+    private int repairs;
+    private long firstRepairSurveyMicros = -1;
 
     SurveyPlanner(Planner planner, PlannerBounds surveyBounds) {
         this.planner = planner;
@@ -34,6 +36,7 @@ final class SurveyPlanner implements Planner {
 
     @Override
     public PlanResult plan(PlanningProblem problem, PlannerBounds bounds) {
+        long start = System.nanoTime();
         PlannerBounds used = surveying ? tighter(bounds, surveyBounds) : bounds;
         Key key = new Key(problem.initial(), problem.goal(), used);
         PlanResult result = answers.get(key);
@@ -42,8 +45,9 @@ final class SurveyPlanner implements Planner {
             // A time-bounded answer depends on the moment; keep only answers that do not.
             if (result.status() != PlanResult.Status.LIMIT_TIME) answers.put(key, result);
         }
-        if (surveying) surveyMicros += result.micros();
-        else decisionMicros += result.micros();
+        long micros = (System.nanoTime() - start) / 1000;
+        if (surveying) surveyMicros += micros;
+        else decisionMicros += micros;
         if (result.found() && !result.plan().isEmpty()) surveying = true;
         return result;
     }
@@ -51,6 +55,7 @@ final class SurveyPlanner implements Planner {
     /** A new repair begins: its calls decide again until it finds a plan. */
     void repairStarted() {
         surveying = false;
+        if (++repairs == 2) firstRepairSurveyMicros = surveyMicros;
     }
 
     /** Starts a new trial: nothing remembered, not surveying. */
@@ -59,11 +64,13 @@ final class SurveyPlanner implements Planner {
         surveying = false;
         decisionMicros = 0;
         surveyMicros = 0;
+        repairs = 0;
+        firstRepairSurveyMicros = -1;
     }
 
-    /** Planner time spent after the repair was decided, on the survey only. */
-    long surveyMicros() {
-        return surveyMicros;
+    /** Time the first repair of the trial spent on the survey, after its repair was decided. */
+    long firstRepairSurveyMicros() {
+        return firstRepairSurveyMicros >= 0 ? firstRepairSurveyMicros : surveyMicros;
     }
 
     private static PlannerBounds tighter(PlannerBounds a, PlannerBounds b) {
