@@ -79,7 +79,11 @@ public final class ScriptSyntaxCheck {
     }
 
     private void script(Script s, String what) {
-        if (s.text() != null && !s.text().isBlank()) check(s.text(), ScriptMode.PROGRAM, s.location(), what);
+        if (s.text() != null && !s.text().isBlank()) {
+            // Init scripts run as global programs, where a top-level return is an error.
+            if (s.init()) report(runtime.globalSyntaxError(s.text()), s.text(), s.location(), what);
+            else check(s.text(), ScriptMode.PROGRAM, s.location(), what);
+        }
         if (s.applicable() != null && !s.applicable().isBlank()) {
             check(s.applicable(), ScriptMode.EXPRESSION, s.location(), "the applicable= of " + what);
         }
@@ -90,7 +94,10 @@ public final class ScriptSyntaxCheck {
     }
 
     private void check(String source, ScriptMode mode, SourceLocation at, String what) {
-        Optional<String> error = runtime.syntaxError(source, mode);
+        report(runtime.syntaxError(source, mode), source, at, what);
+    }
+
+    private void report(Optional<String> error, String source, SourceLocation at, String what) {
         if (error.isEmpty()) return;
         String message = error.get();
         SourceLocation where = at;
