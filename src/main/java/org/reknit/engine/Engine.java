@@ -351,7 +351,7 @@ public final class Engine {
      * Plan.isOptional: a step whose precondition is true is not optional any more, so it is done.
      */
     private boolean declined(Node c) {
-        if (!c.isOptionalStep() || c.isStarted()) return false;
+        if (!c.isOptionalStep() || c.accepted || c.isStarted()) return false;
         return conditions.evaluate(c, c.task().precondition(), null) != Truth.TRUE;
     }
 
@@ -359,7 +359,8 @@ public final class Engine {
         for (Node c : n.decomposition.children()) {
             NodeStatus s = c.status();
             if (s.isDone() || s == NodeStatus.PASSED || s == NodeStatus.SUPERSEDED || s == NodeStatus.RETRIED) continue;
-            if (c.isOptionalStep() && !c.isStarted() && c.evaluated(Condition.Kind.PRECONDITION) != Truth.TRUE) continue;
+            if (c.isOptionalStep() && !c.accepted && !c.isStarted()
+                    && c.evaluated(Condition.Kind.PRECONDITION) != Truth.TRUE) continue;
             return false;
         }
         return true;
@@ -461,7 +462,7 @@ public final class Engine {
     private static void passUnstartedPredecessors(Node n) {
         for (int i = n.predecessors.size() - 1; i >= 0; i--) {
             Node p = n.predecessors.get(i);
-            if (p.isOptionalStep() && !p.passed && !p.isStarted() && !p.isFinished()) {
+            if (p.isOptionalStep() && !p.accepted && !p.passed && !p.isStarted() && !p.isFinished()) {
                 p.passed = true;
                 passUnstartedPredecessors(p);
             } else if (n.chained && p.status().isDone()) {
@@ -605,6 +606,17 @@ public final class Engine {
             if (found != null) return found;
         }
         return null;
+    }
+
+    /**
+     * The host says yes to an optional step (Disco's "Shall we do X?" answered yes): the agent will do it, and
+     * the steps after it wait for it. Returns false if the node is not an optional step that is still open.
+     */
+    public boolean accept(Node n) {
+        if (!n.isOptionalStep() || n.isStarted() || n.isFinished()) return false;
+        n.accepted = true;
+        epoch.bump();
+        return true;
     }
 
     // ---------------------------------------------------------------- for TreeSurgery

@@ -34,6 +34,8 @@ public final class Node {
     boolean passed;
     boolean inapplicable;
     boolean beforeFired;
+    /** An optional step someone said yes to (CETask's should = true): it is no longer optional. */
+    boolean accepted;
     Decomposition decomposition;
     final Set<Recipe> triedRecipes = new HashSet<>();
     /** Input slots of this node that its decomposition's input-to-input bindings set upward. */
@@ -90,6 +92,8 @@ public final class Node {
     public Object self() { return self; }
 
     public boolean isOptionalStep() { return optional; }
+
+    public boolean isAccepted() { return accepted; }
 
     public boolean occurred() { return occurred; }
 
@@ -168,7 +172,7 @@ public final class Node {
 
     private static boolean predecessorDone(Node p) {
         if (p.letsSuccessorsGo()) return true;
-        if (p.optional && !p.isStarted() && !p.isFinished()) {
+        if (p.optional && !p.accepted && !p.isStarted() && !p.isFinished()) {
             for (Node pp : p.predecessors) if (!predecessorDone(pp)) return false;
             return true;
         }
@@ -184,7 +188,7 @@ public final class Node {
         if (occurred || complete) return NodeStatus.DONE;
         if (isStarted()) return NodeStatus.STARTED;
         if (isBlocked()) return NodeStatus.BLOCKED;
-        if (optional) return NodeStatus.OPTIONAL;
+        if (optional && !accepted) return NodeStatus.OPTIONAL;
         if (inapplicable || evaluated.get(Condition.Kind.PRECONDITION) == Truth.FALSE) return NodeStatus.INAPPLICABLE;
         return NodeStatus.LIVE;
     }

@@ -74,6 +74,30 @@ class EngineCorpusDiscoTest {
     }
 
     @Test
+    void retryAWithAYesToTheOptionalStepFailsEveryRecipe() {
+        try (EngineFixture f = test(ScriptPolicy.sandboxed())) {
+            f.runtime.runGlobal("A = -1", "test");
+            f.start("RetryA");
+            // Step until retryA3 is chosen, then answer Disco's "Shall we do PostA?" with yes (Retry1's log).
+            for (int i = 0; i < 20 && f.events(EngineEvents.Decomposed.class).stream()
+                    .noneMatch(d -> d.recipe().equals("retryA3")); i++) {
+                f.engine.step();
+            }
+            assertEquals("retryA3", f.engine.goal().decomposition().recipe().id(), f::tree);
+            assertTrue(f.engine.accept(f.node("RetryA/a")));
+            assertEquals(NodeStatus.LIVE, f.node("RetryA/a").status());
+            // §1.9: "With A=-1 all fail": the third PostA fails too and no recipe is left.
+            StepResult.BrokeDown b = assertInstanceOf(StepResult.BrokeDown.class, f.run(), f::tree);
+            assertEquals(BreakdownKind.POSTCONDITION, b.breakdown().kind());
+            assertEquals("RetryA/a", b.breakdown().node().path());
+            assertEquals(List.of("PostA", "PostA", "PostA"), f.executedTasks());
+            assertEquals(-4.0, f.js("A"));
+            f.engine.giveUp(b.breakdown());
+            assertEquals(NodeStatus.FAILED, f.engine.goal().status());
+        }
+    }
+
+    @Test
     void repeatingDoesTheFirstCopyAndPassesTheOptionalOnes() {
         try (EngineFixture f = test(ScriptPolicy.sandboxed())) {
             f.start("Repeating");
