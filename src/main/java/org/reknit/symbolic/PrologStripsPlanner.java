@@ -15,7 +15,6 @@ import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Set;
-import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.TimeUnit;
@@ -34,11 +33,18 @@ import org.reknit.symbolic.PlanResult.Status;
 public final class PrologStripsPlanner implements Planner {
     static final String THEORY_RESOURCE = "strips-bfs.pl";
 
-    private static final ScheduledExecutorService WATCHDOG = Executors.newSingleThreadScheduledExecutor(r -> {
-        Thread t = new Thread(r, "reknit-planner-watchdog");
-        t.setDaemon(true);
-        return t;
-    });
+    private static final ScheduledExecutorService WATCHDOG = watchdog();
+
+    private static ScheduledExecutorService watchdog() {
+        java.util.concurrent.ScheduledThreadPoolExecutor executor = new java.util.concurrent.ScheduledThreadPoolExecutor(1, r -> {
+            Thread t = new Thread(r, "reknit-planner-watchdog");
+            t.setDaemon(true);
+            return t;
+        });
+        // most searches end long before their deadline; without this their cancelled timers pile up
+        executor.setRemoveOnCancelPolicy(true);
+        return executor;
+    }
 
     private final Prolog engine;
     private final StripsSearchLibrary library = new StripsSearchLibrary();
