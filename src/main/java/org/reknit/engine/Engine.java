@@ -14,9 +14,7 @@ import org.reknit.model.Step;
 import org.reknit.model.TaskClass;
 import org.reknit.model.TaskModel;
 import org.reknit.model.TaskRef;
-import org.reknit.script.CompiledScript;
 import org.reknit.script.ScriptFailure;
-import org.reknit.script.ScriptMode;
 import org.reknit.script.ScriptRuntime;
 import org.reknit.script.Truth;
 import org.reknit.trace.EventStream;
@@ -27,7 +25,6 @@ import org.reknit.trace.EventStream;
  * steps through {@link TreeSurgery}, which is how repairs are spliced in.
  */
 public final class Engine {
-    private static final List<String> THIS_ONLY = List.of("$this");
     private static final TaskClass AGENDA_TASK = new TaskClass(new TaskRef("urn:reknit:agenda", "(agenda)"),
             List.of(), List.of(), null, null, List.of(), List.of(), List.of(), Map.of(), SourceLocation.UNKNOWN);
 
@@ -37,7 +34,7 @@ public final class Engine {
     private final EngineOptions options;
     private final ConditionEvaluator conditions;
     private final BindingPropagator bindings;
-    private final GroundingScripts groundingScripts;
+    private final Occurrences occurrences;
     private final ModelProperties properties;
     private final RecipeChooser recipes;
     /** A breakdown found while the host drove the engine ({@link #done}); the next step reports it. */
@@ -60,7 +57,7 @@ public final class Engine {
         this.conditions = new ConditionEvaluator(runtime, events, properties);
         this.recipes = new RecipeChooser(conditions, properties);
         this.bindings = new BindingPropagator(runtime, events);
-        this.groundingScripts = new GroundingScripts(models, options);
+        this.occurrences = new Occurrences(runtime, events, conditions, bindings, new GroundingScripts(models, options));
         this.agenda = new Node(serials++, AGENDA_TASK, null, null, null, runtime.newObject(), false);
         this.agenda.epoch = epoch;
         this.agenda.decomposition = new Decomposition(null);
@@ -393,33 +390,13 @@ public final class Engine {
                 return new StepResult.BrokeDown(b);
             }
         }
-        cloneModifiedInputs(n);
-        boolean ran = false;
-        String scriptFailure = null;
-        // CETask uses the first candidate only; when its applicability is false the task occurs without a script.
-        for (Script s : groundingScripts.candidates(n.task())) {
-            if (s.applicable() != null && !s.applicable().isBlank() && scriptDisabled(n, s)) break;
-            try {
-                CompiledScript cs = runtime.compile(s.text(), ScriptMode.PROGRAM, THIS_ONLY,
-                        s.location() + ": grounding script of " + n.taskId());
-                runtime.call(cs, n.self());
-            } catch (ScriptFailure f) {
-                scriptFailure = f.getMessage();
-                events.emit(new EngineEvents.ScriptError(n.path(), n.taskId(), "grounding script of " + n.taskId()
-                        + " (" + s.location() + ")", f.getMessage()));
-            }
-            ran = true;
-            break;
-        }
-        if (!ran && DiscoBuiltins.evaluates(n.task())) {
-            scriptFailure = evalSlot(n);
-            ran = true;
-        }
-        occur(n);
+        Occurrences.Ran ran = occurrences.ground(n);
+        String scriptFailure = ran.failure();
+        occurrences.occur(n);
         primitivesRun++;
         executed.add(n);
-        events.emit(new EngineEvents.Executed(n.path(), n.taskId(), primitivesRun, n.isRepairStep(), ran));
-        judge(n, scriptFailure != null);
+        events.emit(new EngineEvents.Executed(n.path(), n.taskId(), primitivesRun, n.isRepairStep(), ran.script()));
+        occurrences.judge(n, scriptFailure != null);
         if (Boolean.FALSE.equals(n.success)) {
             finished(n, scriptFailure != null ? "its grounding script failed: " + scriptFailure : "its postcondition is false");
             Found f = afterFailure(n, BreakdownKind.POSTCONDITION);
@@ -433,80 +410,6 @@ public final class Engine {
         finished(n, null);
         hooks.after(n);
         return new StepResult.Executed(n);
-    }
-
-    /** Disco's Say.Eval: after the utterance, its {@code eval} slot is evaluated in the global scope. */
-    private String evalSlot(Node n) {
-        Object text = runtime.get(n.self(), "eval");
-        if (runtime.isUndefined(text) || !(runtime.toJava(text) instanceof String program)) return null;
-        try {
-            runtime.runGlobal(program, n.task().location() + ": eval slot of " + n.taskId());
-            return null;
-        } catch (ScriptFailure f) {
-            events.emit(new EngineEvents.ScriptError(n.path(), n.taskId(), "eval slot of " + n.taskId(), f.getMessage()));
-            return f.getMessage();
-        }
-    }
-
-    /** The node occurs: {@code when} is set, and skipped optional steps before it (or an ancestor) are passed. */
-    private void occur(Node n) {
-        n.occurred = true;
-        runtime.put(n.self(), "when", runtime.fromJava((double) System.currentTimeMillis()));
-        for (Node a = n; a != null; a = a.parent()) passUnstartedPredecessors(a);
-    }
-
-    /**
-     * §1.6: an optional step nobody started is passed once a successor starts; looked-through ones too.
-     * Latest first: in an ordered recipe, the steps before a done one were settled when it started.
-     */
-    private static void passUnstartedPredecessors(Node n) {
-        for (int i = n.predecessors.size() - 1; i >= 0; i--) {
-            Node p = n.predecessors.get(i);
-            if (p.isOptionalStep() && !p.accepted && !p.passed && !p.isStarted() && !p.isFinished()) {
-                p.passed = true;
-                passUnstartedPredecessors(p);
-            } else if (n.chained && p.status().isDone()) {
-                break;
-            }
-        }
-    }
-
-    /**
-     * §1.4 after an occurrence: a {@code success} the script set is taken; a false postcondition wins over it;
-     * a true one decides only if it is sufficient; unknown changes nothing. Then bindings flow to the parent.
-     */
-    private void judge(Node n, boolean scriptFailed) {
-        Object success = runtime.get(n.self(), "success");
-        if (!runtime.isUndefined(success) && runtime.toJava(success) instanceof Boolean b) n.success = b;
-        if (scriptFailed) n.success = Boolean.FALSE;
-        Condition post = n.task().postcondition();
-        Truth value = conditions.evaluate(n, post, null);
-        if (value == Truth.FALSE) n.success = Boolean.FALSE;
-        else if (value == Truth.TRUE && n.success == null && post.sufficient()) n.success = Boolean.TRUE;
-        if (n.parent() != null) bindings.propagate(n.parent());
-    }
-
-    private boolean scriptDisabled(Node n, Script s) {
-        try {
-            CompiledScript cs = runtime.compile(s.applicable().strip(), ScriptMode.EXPRESSION, THIS_ONLY,
-                    s.location() + ": script applicability of " + n.taskId());
-            return runtime.condition(cs, n.self()) == Truth.FALSE;
-        } catch (ScriptFailure f) {
-            events.emit(new EngineEvents.ScriptError(n.path(), n.taskId(), "script applicability", f.getMessage()));
-            return true;
-        }
-    }
-
-    private void cloneModifiedInputs(Node n) {
-        for (Slot in : n.task().inputs()) {
-            if (in.modified() == null) continue;
-            Object value = runtime.get(n.self(), in.name());
-            if (runtime.isUndefined(value) || runtime.isNull(value) || !"object".equals(runtime.typeOf(value))) continue;
-            Object copy = runtime.call(runtime.compile(
-                    "typeof v.clone === 'function' ? v.clone() : Object.assign(Object.create(Object.getPrototypeOf(v)), v)",
-                    ScriptMode.EXPRESSION, List.of("v"), "clone of a modified input"), value);
-            runtime.put(n.self(), in.modified(), copy);
-        }
     }
 
     // ---------------------------------------------------------------- failure and retry
@@ -586,9 +489,9 @@ public final class Engine {
         Node n = findOpen(goal, taskId);
         if (n == null) return null;
         for (Map.Entry<String, Object> e : slots.entrySet()) runtime.put(n.self(), e.getKey(), e.getValue());
-        occur(n);
+        occurrences.occur(n);
         events.emit(new EngineEvents.DoneByOther(n.path(), n.taskId()));
-        judge(n, false);
+        occurrences.judge(n, false);
         finished(n, Boolean.FALSE.equals(n.success) ? "its postcondition is false" : null);
         if (Boolean.FALSE.equals(n.success)) {
             if (afterFailure(n, BreakdownKind.POSTCONDITION) instanceof Found.Stuck s) pending = s.breakdown();

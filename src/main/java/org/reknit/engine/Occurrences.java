@@ -1,0 +1,134 @@
+package org.reknit.engine;
+
+import java.util.List;
+
+import org.reknit.model.Condition;
+import org.reknit.model.Script;
+import org.reknit.model.Slot;
+import org.reknit.script.CompiledScript;
+import org.reknit.script.ScriptFailure;
+import org.reknit.script.ScriptMode;
+import org.reknit.script.ScriptRuntime;
+import org.reknit.script.Truth;
+import org.reknit.trace.EventStream;
+
+/**
+ * What happens when a primitive occurs (cetask-semantics §1.4, §1.10): modified inputs are cloned, the
+ * grounding script (or Disco's built-in behaviour) runs, {@code when} is set, skipped optional steps are
+ * passed, and the occurrence is judged by its script's {@code success} and its postcondition.
+ */
+final class Occurrences {
+    private static final List<String> THIS_ONLY = List.of("$this");
+
+    private final ScriptRuntime runtime;
+    private final EventStream events;
+    private final ConditionEvaluator conditions;
+    private final BindingPropagator bindings;
+    private final GroundingScripts groundingScripts;
+
+    Occurrences(ScriptRuntime runtime, EventStream events, ConditionEvaluator conditions, BindingPropagator bindings,
+                GroundingScripts groundingScripts) {
+        this.runtime = runtime;
+        this.events = events;
+        this.conditions = conditions;
+        this.bindings = bindings;
+        this.groundingScripts = groundingScripts;
+    }
+
+    /** Whether a script (or built-in behaviour) ran, and its failure message, or null. */
+    record Ran(boolean script, String failure) { }
+
+    /** Runs what grounds the primitive: CETask uses the first candidate script only (its applicability false: none). */
+    Ran ground(Node n) {
+        cloneModifiedInputs(n);
+        for (Script s : groundingScripts.candidates(n.task())) {
+            if (s.applicable() != null && !s.applicable().isBlank() && scriptDisabled(n, s)) break;
+            try {
+                CompiledScript cs = runtime.compile(s.text(), ScriptMode.PROGRAM, THIS_ONLY,
+                        s.location() + ": grounding script of " + n.taskId());
+                runtime.call(cs, n.self());
+                return new Ran(true, null);
+            } catch (ScriptFailure f) {
+                events.emit(new EngineEvents.ScriptError(n.path(), n.taskId(), "grounding script of " + n.taskId()
+                        + " (" + s.location() + ")", f.getMessage()));
+                return new Ran(true, f.getMessage());
+            }
+        }
+        if (DiscoBuiltins.evaluates(n.task())) return new Ran(true, evalSlot(n));
+        return new Ran(false, null);
+    }
+
+    /** Disco's Say.Eval: after the utterance, its {@code eval} slot is evaluated in the global scope. */
+    private String evalSlot(Node n) {
+        Object text = runtime.get(n.self(), "eval");
+        if (runtime.isUndefined(text) || !(runtime.toJava(text) instanceof String program)) return null;
+        try {
+            runtime.runGlobal(program, n.task().location() + ": eval slot of " + n.taskId());
+            return null;
+        } catch (ScriptFailure f) {
+            events.emit(new EngineEvents.ScriptError(n.path(), n.taskId(), "eval slot of " + n.taskId(), f.getMessage()));
+            return f.getMessage();
+        }
+    }
+
+    /** The node occurs: {@code when} is set, and skipped optional steps before it (or an ancestor) are passed. */
+    void occur(Node n) {
+        n.occurred = true;
+        runtime.put(n.self(), "when", runtime.fromJava((double) System.currentTimeMillis()));
+        for (Node a = n; a != null; a = a.parent()) passUnstartedPredecessors(a);
+    }
+
+    /**
+     * §1.6: an optional step nobody started is passed once a successor starts; looked-through ones too.
+     * Latest first: in an ordered recipe, the steps before a done one were settled when it started.
+     */
+    private static void passUnstartedPredecessors(Node n) {
+        for (int i = n.predecessors.size() - 1; i >= 0; i--) {
+            Node p = n.predecessors.get(i);
+            if (p.isOptionalStep() && !p.accepted && !p.passed && !p.isStarted() && !p.isFinished()) {
+                p.passed = true;
+                passUnstartedPredecessors(p);
+            } else if (n.chained && p.status().isDone()) {
+                break;
+            }
+        }
+    }
+
+    /**
+     * §1.4 after an occurrence: a {@code success} the script set is taken; a false postcondition wins over it;
+     * a true one decides only if it is sufficient; unknown changes nothing. Then bindings flow to the parent.
+     */
+    void judge(Node n, boolean scriptFailed) {
+        Object success = runtime.get(n.self(), "success");
+        if (!runtime.isUndefined(success) && runtime.toJava(success) instanceof Boolean b) n.success = b;
+        if (scriptFailed) n.success = Boolean.FALSE;
+        Condition post = n.task().postcondition();
+        Truth value = conditions.evaluate(n, post, null);
+        if (value == Truth.FALSE) n.success = Boolean.FALSE;
+        else if (value == Truth.TRUE && n.success == null && post.sufficient()) n.success = Boolean.TRUE;
+        if (n.parent() != null) bindings.propagate(n.parent());
+    }
+
+    private boolean scriptDisabled(Node n, Script s) {
+        try {
+            CompiledScript cs = runtime.compile(s.applicable().strip(), ScriptMode.EXPRESSION, THIS_ONLY,
+                    s.location() + ": script applicability of " + n.taskId());
+            return runtime.condition(cs, n.self()) == Truth.FALSE;
+        } catch (ScriptFailure f) {
+            events.emit(new EngineEvents.ScriptError(n.path(), n.taskId(), "script applicability", f.getMessage()));
+            return true;
+        }
+    }
+
+    private void cloneModifiedInputs(Node n) {
+        for (Slot in : n.task().inputs()) {
+            if (in.modified() == null) continue;
+            Object value = runtime.get(n.self(), in.name());
+            if (runtime.isUndefined(value) || runtime.isNull(value) || !"object".equals(runtime.typeOf(value))) continue;
+            Object copy = runtime.call(runtime.compile(
+                    "typeof v.clone === 'function' ? v.clone() : Object.assign(Object.create(Object.getPrototypeOf(v)), v)",
+                    ScriptMode.EXPRESSION, List.of("v"), "clone of a modified input"), value);
+            runtime.put(n.self(), in.modified(), copy);
+        }
+    }
+}
