@@ -40,8 +40,8 @@ final class RuleSet {
         List<Struct> clauses = new ArrayList<>();
         Map<String, Set<String>> uses = new LinkedHashMap<>();
         if (text != null && !text.isBlank()) {
-            Iterator<Term> it = new Parser(text).iterator();
             try {
+                Iterator<Term> it = new Parser(text).iterator();
                 while (it.hasNext()) {
                     Term t = it.next();
                     if (!(t instanceof Struct clause)) throw new IllegalArgumentException("rules: not a clause: " + t);
@@ -55,7 +55,9 @@ final class RuleSet {
                     collectGoals(body(clause), used);
                     clauses.add(clause);
                 }
-            } catch (alice.tuprolog.InvalidTermException | IllegalStateException e) {
+            } catch (InvalidTermException e) {
+                throw new IllegalArgumentException("rules: cannot parse Prolog (line " + e.line + "): " + e.getMessage(), e);
+            } catch (IllegalStateException e) {
                 throw new IllegalArgumentException("rules: cannot parse Prolog: " + e.getMessage(), e);
             } catch (RuntimeException e) {
                 if (e instanceof IllegalArgumentException) throw e;

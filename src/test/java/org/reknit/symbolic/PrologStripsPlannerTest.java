@@ -291,4 +291,23 @@ class PrologStripsPlannerTest {
         assertEquals(planner, planner.warmUp());
         assertPlan("[goto(hall,kitchen), goto(kitchen,lab), take(box,lab)]", plan(Problems.rooms()));
     }
+
+    @Test
+    void rulesThatDoNotParseAreRejected() {
+        PlanningProblem p = new PlanningProblem(Strips.objects("Door door1"), Problems.doorOperators(),
+                Strips.state("locked(door1)"), Strips.literals("passable(door1)"), "passable(D) :- open(D), .",
+                Set.of("passable/1"));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> plan(p));
+        assertTrue(e.getMessage().startsWith("rules:"), e.getMessage());
+    }
+
+    @Test
+    void anErrorRaisedByARuleIsReportedNotMistakenForNoPlan() {
+        PlanningProblem p = new PlanningProblem(Strips.objects("Door door1"), Problems.doorOperators(),
+                Strips.state("locked(door1)"), Strips.literals("bad(door1)"), "bad(D) :- open(D), N is D + 1, N > 0.",
+                Set.of("bad/1"));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> plan(p));
+        assertTrue(e.getMessage().contains("rules"), e.getMessage());
+        assertPlan("[unlock(door1), open(door1)]", plan(Problems.door()));
+    }
 }
