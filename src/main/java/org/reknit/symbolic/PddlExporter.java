@@ -111,7 +111,23 @@ public final class PddlExporter {
     /** The PDDL name of an object or number. */
     public static String name(String symbol) {
         if (PrologTerms.isNumber(symbol)) return "n" + symbol.replace('.', '_');
-        return symbol.toLowerCase(Locale.ROOT);
+        return legal(symbol);
+    }
+
+    /**
+     * A PDDL name for any Prolog atom: lower case letters, digits, {@code -} and {@code _} after a letter. Other
+     * characters become {@code _xHH_} (hex code). Readable rather than injective in every case: an export
+     * whose objects would share a name is refused.
+     */
+    static String legal(String symbol) {
+        String lower = symbol.toLowerCase(Locale.ROOT);
+        if (lower.matches("[a-z][a-z0-9_-]*")) return lower;
+        StringBuilder b = new StringBuilder(lower.isEmpty() || !Character.isLetter(lower.charAt(0)) ? "s_" : "");
+        for (char c : lower.toCharArray()) {
+            if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-') b.append(c);
+            else b.append("_x").append(Integer.toHexString(c)).append('_');
+        }
+        return b.toString();
     }
 
     /** The object a PDDL name read back from an external plan stands for, among {@code problem}'s objects. */
@@ -129,7 +145,7 @@ public final class PddlExporter {
     }
 
     static String typeName(String type) {
-        return type.toLowerCase(Locale.ROOT);
+        return legal(type);
     }
 
     private static String signature(String indicator) {
@@ -161,8 +177,14 @@ public final class PddlExporter {
         Context(PlanningProblem problem, Vocabulary vocabulary) {
             this.problem = problem;
             this.vocabulary = vocabulary;
+            Map<String, String> symbolByName = new HashMap<>();
             problem.objectsByType().forEach((type, objects) -> {
                 for (String o : objects) {
+                    String clash = symbolByName.putIfAbsent(name(o), o);
+                    if (clash != null && !clash.equals(o)) {
+                        throw new IllegalArgumentException("PDDL export: objects " + clash + " and " + o
+                                + " would both be named " + name(o));
+                    }
                     String old = typeByObject.putIfAbsent(o, type);
                     if (old != null && !old.equals(type)) {
                         throw new IllegalArgumentException("PDDL export: object " + o + " has two types, " + old
@@ -290,7 +312,7 @@ public final class PddlExporter {
         private String arg(Term t) {
             if (t instanceof Term.Constant c) return name(c.name());
             if (t instanceof Term.SlotRef r) return "?" + r.slot();
-            return "?" + ((Term.Variable) t).name().toLowerCase(Locale.ROOT);
+            return "?" + legal(((Term.Variable) t).name());
         }
 
         List<GroundAtom> complementInit() {
@@ -344,7 +366,7 @@ public final class PddlExporter {
 
         private String vars(Set<String> names) {
             List<String> out = new ArrayList<>();
-            for (String v : names) out.add("?" + v.toLowerCase(Locale.ROOT) + " - object");
+            for (String v : names) out.add("?" + legal(v) + " - object");
             return String.join(" ", out);
         }
 

@@ -103,4 +103,16 @@ class PddlExporterTest {
         assertTrue(problem.contains("(not-open door1)"), problem);
         assertFalse(problem.contains("(not-locked door1)"), problem);
     }
+
+    @Test
+    void symbolsThatAreNoPddlNamesAreEscapedDistinctly() {
+        assertEquals("door1", PddlExporter.name("door1"));
+        assertEquals("s__x5f_tmp", PddlExporter.name("_tmp"));
+        assertEquals("hello_x20_world", PddlExporter.name("hello world"));
+        assertFalse(PddlExporter.name("a b").equals(PddlExporter.name("a_b")));
+        PlanningProblem p = Strips.problem(Strips.objects("Thing a_b"), List.of(), "here(a_b)", "here(a_b)");
+        assertEquals("a_b", PddlExporter.objectFor(p, PddlExporter.name("a_b")));
+        PlanningProblem clash = Strips.problem(Strips.objects("Thing n3 3"), List.of(), "here(n3)", "here(n3)");
+        assertThrows(IllegalArgumentException.class, () -> exporter.problem(clash));
+    }
 }
