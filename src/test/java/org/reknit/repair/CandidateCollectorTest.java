@@ -82,7 +82,10 @@ class CandidateCollectorTest {
         }
     }
 
-    /** Applicability candidates only when every recipe is false; and no candidates inside recipes that are false. */
+    /**
+     * Applicability candidates only when every recipe is false; no candidates inside recipes that are false;
+     * and the condition that broke goes before a precondition at the same distance (T's is unknown).
+     */
     @Test
     void anInapplicableTaskOffersItsRecipesApplicabilityButNotTheirSteps() {
         String xml = """
@@ -90,6 +93,7 @@ class CandidateCollectorTest {
                   <script init="true">var world = { ok: true };</script>
                   <s:world><s:fluent atom="ok" probe="world.ok"/></s:world>
                   <task id="T">
+                    <precondition s:strips="ok"></precondition>
                     <subtasks id="r1"><step name="s" task="S"/><applicable s:strips="ok">world.ok</applicable></subtasks>
                     <subtasks id="r2"><step name="s" task="S"/><applicable>false</applicable></subtasks>
                   </task>
@@ -100,7 +104,7 @@ class CandidateCollectorTest {
             f.start("T", Map.of());
             Breakdown b = toBreakdown(f);
             List<String> got = describe(new CandidateCollector(f.engine.models(), 2).collect(f.engine.goal(), b));
-            assertEquals(List.of("0 applicability T(r1) broken"), got);
+            assertEquals(List.of("0 applicability T(r1) broken", "0 precondition T"), got);
         }
     }
 
