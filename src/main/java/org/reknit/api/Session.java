@@ -11,7 +11,6 @@ import org.reknit.engine.StepResult;
 import org.reknit.engine.TreePrinter;
 import org.reknit.model.Script;
 import org.reknit.model.TaskClass;
-import org.reknit.model.TaskModel;
 import org.reknit.model.load.LoadResult;
 import org.reknit.repair.RepairAttempt;
 import org.reknit.repair.RepairOptions;
@@ -85,15 +84,14 @@ public final class Session implements AutoCloseable {
     }
 
     private void runInitScripts() {
-        for (TaskModel m : models.models()) {
-            for (Script s : m.initScripts()) {
-                try {
-                    runtime.runGlobal(s.text(), s.location() + ": init script");
-                } catch (ScriptFailure f) {
-                    String hint = f.reason() == ScriptFailure.Reason.DENIED || f.getMessage().contains("sandbox")
-                            ? " (scripts that need Java run only with --trust-scripts)" : "";
-                    throw new RunSetupException(s.location() + ": the init script failed: " + f.getMessage() + hint);
-                }
+        // The engine's list, not the models': it stands in for Disco's built-in model's Java-only init script.
+        for (Script s : engine.initScripts()) {
+            try {
+                runtime.runGlobal(s.text(), s.location() + ": init script");
+            } catch (ScriptFailure f) {
+                String hint = f.reason() == ScriptFailure.Reason.DENIED || f.getMessage().contains("sandbox")
+                        ? " (scripts that need Java run only with --trust-scripts)" : "";
+                throw new RunSetupException(s.location() + ": the init script failed: " + f.getMessage() + hint);
             }
         }
     }
