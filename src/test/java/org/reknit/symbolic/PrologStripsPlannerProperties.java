@@ -82,4 +82,17 @@ class PrologStripsPlannerProperties {
             default -> throw new AssertionError("unexpected " + context);
         }
     }
+
+    @Property(tries = 50)
+    void answersDoNotDependOnWhatTheEngineSolvedBefore(@ForAll("seeds") long seed, @ForAll("seeds") long other) {
+        PlanningProblem problem = RandomProblems.generateWithRules(seed);
+        PlanResult first = planner.plan(problem, ROOMY);
+        planner.plan(RandomProblems.generateWithRules(other), ROOMY);
+        PlanResult again = planner.plan(problem, ROOMY);
+        PlanResult fresh = new PrologStripsPlanner().plan(problem, ROOMY);
+        assertEquals(first.status(), again.status(), "seed " + seed);
+        assertEquals(first.plan(), again.plan(), "seed " + seed);
+        assertEquals(first.plan(), fresh.plan(), "seed " + seed);
+        assertEquals(first.statesGenerated(), fresh.statesGenerated(), "seed " + seed);
+    }
 }
