@@ -55,8 +55,7 @@ public final class PrologStripsPlanner implements Planner {
     private long haltable = -1;
 
     public PrologStripsPlanner() {
-        engine = new Prolog();
-        engine.setWarning(false); // a failing library predicate is reported as "unknown"; Vocabulary checks names
+        engine = PrologTerms.newEngine();
         try {
             engine.loadLibrary(library);
             engine.setTheory(new Theory(baseTheoryText()));

@@ -21,11 +21,7 @@ import org.reknit.model.Literal;
  */
 final class RuleEvaluator {
     /** Creating an engine costs 5-9 ms warm; one per thread is reused, as every load replaces its theory. */
-    private static final ThreadLocal<Prolog> ENGINES = ThreadLocal.withInitial(() -> {
-        Prolog engine = new Prolog();
-        engine.setWarning(false); // fluents with no true atom are unknown predicates; that just means false
-        return engine;
-    });
+    private static final ThreadLocal<Prolog> ENGINES = ThreadLocal.withInitial(PrologTerms::newEngine);
 
     private final PlanningProblem problem;
     private final Vocabulary vocabulary;

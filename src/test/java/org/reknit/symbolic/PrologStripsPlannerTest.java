@@ -310,4 +310,15 @@ class PrologStripsPlannerTest {
         assertTrue(e.getMessage().contains("rules"), e.getMessage());
         assertPlan("[unlock(door1), open(door1)]", plan(Problems.door()));
     }
+
+    @Test
+    void rulesCannotReachFilesOrJava() {
+        for (String rule : List.of("passable(D) :- open(D), write(D).", "passable(D) :- consult('x.pl'), open(D).",
+                "passable(D) :- java_object('java.lang.Object', [], _), open(D).")) {
+            PlanningProblem p = new PlanningProblem(Strips.objects("Door door1"), Problems.doorOperators(),
+                    Strips.state("locked(door1)"), Strips.literals("passable(door1)"), rule, Set.of("passable/1"));
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> plan(p), rule);
+            assertTrue(e.getMessage().contains("unknown predicate"), e.getMessage());
+        }
+    }
 }
