@@ -8,6 +8,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import java.util.function.Supplier;
+import org.reknit.api.RepairSettings;
 import org.reknit.experiment.Aggregate;
 import org.reknit.experiment.Experiment;
 import org.reknit.experiment.ExperimentBounds;
@@ -20,6 +21,7 @@ import org.reknit.experiment.Shape;
 import org.reknit.experiment.TrialRunner;
 import org.reknit.experiment.TrialRunners;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.ParameterException;
@@ -58,17 +60,8 @@ public final class ExperimentCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "Directory for the results.")
     Path out;
 
-    @Option(names = "--max-plan-length", defaultValue = "8", description = "Longest repair plan (default: ${DEFAULT-VALUE}).")
-    int maxPlanLength;
-
-    @Option(names = "--max-states", defaultValue = "20000", description = "States a planner call may generate (default: ${DEFAULT-VALUE}).")
-    int maxStates;
-
-    @Option(names = "--planner-timeout-ms", defaultValue = "2000", description = "Time per planner call (default: ${DEFAULT-VALUE}).")
-    long plannerTimeoutMillis;
-
-    @Option(names = "--max-repairs", defaultValue = "10", description = "Repairs per run (default: ${DEFAULT-VALUE}).")
-    int maxRepairs;
+    @Mixin
+    RepairBoundsOptions bounds = new RepairBoundsOptions();
 
     @Option(names = "--write-models", description = "Also write each trial's model and scenario under DIR/models.")
     boolean writeModels;
@@ -130,12 +123,15 @@ public final class ExperimentCommand implements Callable<Integer> {
         }
         if (trials < 1) throw bad("--trials must be at least 1, got " + trials);
         if (threads < 1) throw bad("--threads must be at least 1, got " + threads);
-        if (maxPlanLength < 1) throw bad("--max-plan-length must be at least 1, got " + maxPlanLength);
-        if (maxStates < 1) throw bad("--max-states must be at least 1, got " + maxStates);
-        if (plannerTimeoutMillis < 1) throw bad("--planner-timeout-ms must be at least 1, got " + plannerTimeoutMillis);
-        if (maxRepairs < 0) throw bad("--max-repairs must not be negative, got " + maxRepairs);
-        ExperimentBounds bounds = new ExperimentBounds(maxPlanLength, maxStates, plannerTimeoutMillis, maxRepairs);
-        return new ExperimentConfig(parsed, levels, trials, seed, bounds, threads, writeModels ? out.resolve("models") : null);
+        RepairSettings settings;
+        try {
+            settings = bounds.over(RepairSettings.DEFAULT, true, null);
+        } catch (IllegalArgumentException e) {
+            throw bad(e.getMessage());
+        }
+        ExperimentBounds limits = new ExperimentBounds(settings.maxPlanLength(), settings.maxStates(),
+                settings.plannerTimeoutMillis(), settings.maxRepairs());
+        return new ExperimentConfig(parsed, levels, trials, seed, limits, threads, writeModels ? out.resolve("models") : null);
     }
 
     private ParameterException bad(String message) {

@@ -28,6 +28,7 @@ import org.reknit.symbolic.Planner;
 import org.reknit.symbolic.PrologStripsPlanner;
 
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
@@ -61,20 +62,11 @@ public final class RunCommand implements Callable<Integer> {
     @Option(names = "--no-repair", description = "Do not repair breakdowns: a breakdown ends the run unrepaired.")
     boolean noRepair;
 
-    @Option(names = "--max-repairs", paramLabel = "N", description = "Most repairs in one run (default: scenario, else 10).")
-    Integer maxRepairs;
+    @Mixin
+    RepairBoundsOptions bounds = new RepairBoundsOptions();
 
     @Option(names = "--max-nesting", paramLabel = "N", description = "How deep a repair of a repair step may go (default 3).")
     Integer maxNesting;
-
-    @Option(names = "--max-plan-length", paramLabel = "N", description = "Planner bound on plan length (default 8).")
-    Integer maxPlanLength;
-
-    @Option(names = "--max-states", paramLabel = "N", description = "Planner bound on states generated (default 20000).")
-    Integer maxStates;
-
-    @Option(names = "--planner-timeout-ms", paramLabel = "MS", description = "Planner bound on time per call (default 2000).")
-    Long plannerTimeout;
 
     @Option(names = "--script-timeout-ms", paramLabel = "MS", description = "Time budget of one script call (default 2000).")
     Long scriptTimeout;
@@ -91,7 +83,11 @@ public final class RunCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         // tuProlog's first engine takes a few hundred ms to start: start it on the other core while models load.
-        CompletableFuture<Planner> warmPlanner = CompletableFuture.supplyAsync(PrologStripsPlanner::new);
+        CompletableFuture<Planner> warmPlanner = CompletableFuture.supplyAsync(() -> {
+            PrologStripsPlanner p = new PrologStripsPlanner();
+            p.warmUp();
+            return p;
+        });
         try (ScriptRuntime checker = new GraalScriptRuntime(ScriptPolicy.sandboxed())) {
             return call(out, err, warmPlanner, checker);
         }
@@ -189,13 +185,7 @@ public final class RunCommand implements Callable<Integer> {
     }
 
     private RunOptions options(Scenario scenario) {
-        RepairSettings s = scenario.repair();
-        RepairSettings merged = new RepairSettings(s.enabled() && !noRepair,
-                maxRepairs != null ? maxRepairs : s.maxRepairs(),
-                maxNesting != null ? maxNesting : s.maxDepth(),
-                maxPlanLength != null ? maxPlanLength : s.maxPlanLength(),
-                maxStates != null ? maxStates : s.maxStates(),
-                plannerTimeout != null ? plannerTimeout : s.plannerTimeoutMillis());
+        RepairSettings merged = bounds.over(scenario.repair(), scenario.repair().enabled() && !noRepair, maxNesting);
         RunOptions o = RunOptions.defaults().withTrust(trustScripts).withRepair(merged);
         if (scriptTimeout != null) {
             if (scriptTimeout < 1) throw new IllegalArgumentException("--script-timeout-ms must be at least 1");
