@@ -13,21 +13,28 @@ import java.util.Set;
 import org.reknit.model.Literal;
 
 /**
- * The per-problem clauses added to the planner theory: {@code goal/1}, {@code derived_pre/2} and the
- * state-threaded rules. Goal literals are tested positives first, so a variable shared with a negative
- * literal is bound before the negation is tried; a variable that occurs only in negative literals reads
- * "no instance is true".
+ * The per-problem clauses added to the planner theory, in three groups installed separately: {@code goal/1}
+ * (per goal), {@code derived_pre/2} (per ground task) and the state-threaded rules (per world). Goal
+ * literals are tested positives first, so a variable shared with a negative literal is bound before the
+ * negation is tried; a variable that occurs only in negative literals reads "no instance is true".
  */
 final class ProblemTheory {
     private final List<Struct> clauses = new ArrayList<>();
     private final Set<String> indicators = new LinkedHashSet<>();
 
-    static ProblemTheory of(PlanningProblem problem, Vocabulary vocabulary, GroundTask task) {
+    /** {@code goal/1}: depends on the goal (and, for the Java fast path, on the task's fluent ids). */
+    static ProblemTheory goal(List<Literal> goal, Vocabulary vocabulary, GroundTask task) {
         ProblemTheory theory = new ProblemTheory();
         Var state = new Var("S");
-        Term goalBody = task.fluentGoal(problem.goal(), vocabulary) != null ? new Struct("rk_goal", state)
-                : goalBody(problem.goal(), vocabulary, state);
+        Term goalBody = task.fluentGoal(goal, vocabulary) != null ? new Struct("rk_goal", state)
+                : goalBody(goal, vocabulary, state);
         theory.add(PrologTerms.clause(new Struct("goal", state), goalBody));
+        return theory;
+    }
+
+    /** {@code derived_pre/2}: the derived and builtin preconditions of the task's ground actions. */
+    static ProblemTheory derivedPreconditions(Vocabulary vocabulary, GroundTask task) {
+        ProblemTheory theory = new ProblemTheory();
         List<GroundOperator> ops = task.operators();
         for (int i = 0; i < ops.size(); i++) {
             if (ops.get(i).prologPre().isEmpty()) continue;
@@ -41,6 +48,12 @@ final class ProblemTheory {
         }
         // keeps derived_pre/2 defined, so that no call of it fails for want of a clause
         theory.add(PrologTerms.clause(new Struct("derived_pre", new Struct("none"), new Var("Any")), new Struct("fail")));
+        return theory;
+    }
+
+    /** The state-threaded rules: depend on the world only. */
+    static ProblemTheory rules(Vocabulary vocabulary) {
+        ProblemTheory theory = new ProblemTheory();
         for (Struct rule : vocabulary.rules().stateThreaded(vocabulary.fluents(), vocabulary.derived())) theory.add(rule);
         return theory;
     }

@@ -48,8 +48,6 @@ public final class PrologStripsPlanner implements Planner {
 
     private final Prolog engine;
     private final StripsSearchLibrary library = new StripsSearchLibrary();
-    private List<String> installed = List.of();
-    private List<String> installedText = List.of();
     private final Object haltLock = new Object();
     private long searchId;
     private long haltable = -1;
@@ -103,14 +101,22 @@ public final class PrologStripsPlanner implements Planner {
     @Override
     public synchronized PlanResult plan(PlanningProblem problem, PlannerBounds bounds) {
         long start = System.nanoTime();
-        Vocabulary vocabulary = Vocabulary.check(problem);
-        RelevanceFilter.Relevant relevant = RelevanceFilter.filter(problem, vocabulary);
-        GroundTask task = GroundTask.build(problem, vocabulary, relevant);
+        PlanningWorld world = this.world;
+        if (world == null || !world.isWorldOf(problem)) {
+            world = PlanningWorld.of(problem); // checks the world; throws before anything is kept
+            this.world = world;
+        }
+        Vocabulary vocabulary = world.vocabulary();
+        vocabulary.checkGoal(problem.goal());
+        RelevanceFilter.Relevant relevant = world.relevant(problem.goal());
+        GroundTask task = world.task(problem, relevant);
         String unreachable = task.unreachableGoal(problem, vocabulary);
         if (unreachable != null) {
             return new PlanResult(Status.NO_PLAN, List.of(), 0, micros(start), "relaxed reachability: " + unreachable);
         }
-        install(ProblemTheory.of(problem, vocabulary, task));
+        install(ruleClauses, world, world::ruleClauses);
+        install(preconditionClauses, task, () -> ProblemTheory.derivedPreconditions(vocabulary, task));
+        install(goalClauses, null, () -> ProblemTheory.goal(problem.goal(), vocabulary, task));
         long deadline = start + TimeUnit.MILLISECONDS.toNanos(bounds.timeoutMillis());
         library.begin(task, task.fluentGoal(problem.goal(), vocabulary), bounds.maxStates(), deadline);
         long id = ++searchId;
@@ -191,21 +197,48 @@ public final class PrologStripsPlanner implements Planner {
         }
     }
 
-    /** Replaces the previous problem's clauses with this problem's; the base theory stays loaded. */
-    private void install(ProblemTheory theory) {
+    /**
+     * Clauses added for problems, in three groups that change at different rates: the world's rules,
+     * the task's {@code derived_pre/2} and the goal's {@code goal/1}. Their predicates are disjoint.
+     */
+    private static final class Installed {
+        List<String> indicators = List.of();
+        Object source;
+        List<String> text = List.of();
+    }
+
+    private final Installed ruleClauses = new Installed();
+    private final Installed preconditionClauses = new Installed();
+    private final Installed goalClauses = new Installed();
+    private PlanningWorld world;
+
+    /**
+     * Replaces a group's clauses, unless they come from the same source object (world or task) or read
+     * the same; the base theory and the other groups stay loaded.
+     */
+    private void install(Installed group, Object source, java.util.function.Supplier<ProblemTheory> make) {
+        if (source != null && source == group.source) return;
+        ProblemTheory theory = make.get();
         List<String> text = theory.clauses().stream().map(Struct::toString).toList();
-        if (text.equals(installedText)) return; // the repair loop often asks the same goal again
-        for (String indicator : installed) {
+        if (text.equals(group.text) && group.source != FAILED) { // the repair loop often asks the same goal again
+            group.source = source;
+            return;
+        }
+        for (String indicator : group.indicators) {
             int slash = indicator.lastIndexOf('/');
             engine.getTheoryManager().abolish(new Struct("/", new Struct(indicator.substring(0, slash)),
                     new Int(Integer.parseInt(indicator.substring(slash + 1)))));
         }
         // recorded first, so that a failure half-way leaves nothing the next call would not abolish
-        installed = new ArrayList<>(theory.indicators());
-        installedText = List.of();
+        group.indicators = new ArrayList<>(theory.indicators());
+        group.text = List.of();
+        group.source = FAILED;
         for (Struct clause : theory.clauses()) engine.getTheoryManager().assertZ(clause, true, null, false);
-        installedText = text;
+        group.text = text;
+        group.source = source;
     }
+
+    private static final Object FAILED = new Object();
 
     private static long micros(long startNanos) {
         return (System.nanoTime() - startNanos) / 1_000;
@@ -213,6 +246,9 @@ public final class PrologStripsPlanner implements Planner {
 
     /** Indicators currently added for a problem (for tests that check cleanup). */
     Set<String> installedPredicates() {
-        return Set.copyOf(installed);
+        Set<String> all = new java.util.LinkedHashSet<>(ruleClauses.indicators);
+        all.addAll(preconditionClauses.indicators);
+        all.addAll(goalClauses.indicators);
+        return Set.copyOf(all);
     }
 }

@@ -26,6 +26,16 @@ final class Vocabulary {
     }
 
     static Vocabulary check(PlanningProblem problem) {
+        Vocabulary vocabulary = checkWorld(problem);
+        vocabulary.checkGoal(problem.goal());
+        return vocabulary;
+    }
+
+    /**
+     * Checks what does not depend on the goal (fluents, rules, operators); {@link #checkGoal} checks a goal
+     * against it. The planner caches the result per world.
+     */
+    static Vocabulary checkWorld(PlanningProblem problem) {
         Set<String> derived = Set.copyOf(problem.derivedPredicates());
         Set<String> fluents = new LinkedHashSet<>(problem.declaredFluents());
         for (GroundAtom a : problem.initial()) fluents.add(a.indicator());
@@ -49,8 +59,11 @@ final class Vocabulary {
         }
         rules.stateThreaded(vocabulary.fluents, derived); // throws on unsupported constructs
         for (OperatorSchema op : problem.operators()) vocabulary.checkOperator(op, problem);
-        for (Literal l : problem.goal()) vocabulary.checkGoalLiteral(l);
         return vocabulary;
+    }
+
+    void checkGoal(List<Literal> goal) {
+        for (Literal l : goal) checkGoalLiteral(l);
     }
 
     Kind kind(String indicator) {

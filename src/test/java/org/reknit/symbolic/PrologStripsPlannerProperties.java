@@ -95,4 +95,35 @@ class PrologStripsPlannerProperties {
         assertEquals(first.plan(), fresh.plan(), "seed " + seed);
         assertEquals(first.statesGenerated(), fresh.statesGenerated(), "seed " + seed);
     }
+
+    @Property(tries = 40)
+    void goalsAskedInARowOfOneWorldAnswerAsAFreshPlanner(@ForAll("seeds") long seed, @ForAll("seeds") long a,
+                                                         @ForAll("seeds") long b) {
+        PlanningProblem world = RandomProblems.generateWithRules(seed);
+        java.util.List<org.reknit.model.Literal> goalA = RandomProblems.generateWithRules(a).goal();
+        java.util.List<org.reknit.model.Literal> goalB = RandomProblems.generateWithRules(b).goal();
+        // the same world with its last operator replaced, and with one initial atom toggled
+        java.util.List<OperatorSchema> ops = new java.util.ArrayList<>(world.operators());
+        OperatorSchema swapped = RandomProblems.generateWithRules(a).operators().get(0);
+        // renamed: plans name operators, and the validator finds them by name
+        ops.set(ops.size() - 1, new OperatorSchema("swapped", swapped.parameters(), swapped.precondition(),
+                swapped.addEffects(), swapped.deleteEffects()));
+        PlanningProblem otherOperator = new PlanningProblem(world.objectsByType(), ops, world.initial(), java.util.List.of(),
+                world.rules(), world.derivedPredicates(), world.declaredFluents());
+        GroundAtom toggled = GroundAtom.of("s");
+        java.util.Set<GroundAtom> atoms = new java.util.TreeSet<>(world.initial().atoms());
+        if (!atoms.remove(toggled)) atoms.add(toggled);
+        PlanningProblem otherInitial = world.withInitialAndGoal(SymbolicState.of(atoms), java.util.List.of());
+        for (PlanningProblem w : java.util.List.of(world, otherOperator, world, otherInitial, world)) {
+            for (java.util.List<org.reknit.model.Literal> goal : java.util.List.of(goalA, goalB, goalA)) {
+                PlanningProblem p = w.withInitialAndGoal(w.initial(), goal);
+                PlanResult warm = planner.plan(p, ROOMY);
+                PlanResult fresh = new PrologStripsPlanner().plan(p, ROOMY);
+                String where = "seed " + seed + " goals " + a + ", " + b;
+                assertEquals(fresh.status(), warm.status(), where);
+                assertEquals(fresh.plan(), warm.plan(), where);
+                assertEquals(fresh.statesGenerated(), warm.statesGenerated(), where);
+            }
+        }
+    }
 }
