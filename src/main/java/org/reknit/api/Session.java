@@ -89,7 +89,8 @@ public final class Session implements AutoCloseable {
             try {
                 runtime.runGlobal(s.text(), s.location() + ": init script");
             } catch (ScriptFailure f) {
-                String hint = f.reason() == ScriptFailure.Reason.DENIED || f.getMessage().contains("sandbox")
+                boolean sandbox = f.reason() == ScriptFailure.Reason.DENIED || f.getMessage().contains("sandbox");
+                String hint = sandbox && !f.getMessage().contains("--trust-scripts")
                         ? " (scripts that need Java run only with --trust-scripts)" : "";
                 throw new RunSetupException(s.location() + ": the init script failed: " + f.getMessage() + hint);
             }
