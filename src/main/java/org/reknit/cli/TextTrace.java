@@ -1,7 +1,6 @@
 package org.reknit.cli;
 
 import java.io.PrintWriter;
-import java.util.List;
 import java.util.function.Supplier;
 
 import org.reknit.engine.EngineEvents;
@@ -91,9 +90,5 @@ final class TextTrace implements EventListener {
         StringBuilder b = new StringBuilder();
         for (String line : text.split("\n")) b.append("    ").append(line).append('\n');
         return b.toString();
-    }
-
-    static List<String> lines(String text) {
-        return List.of(text.split("\n"));
     }
 }

@@ -539,7 +539,4 @@ public final class Engine {
         events.emit(e);
     }
 
-    void propagateBindings(Node parent) {
-        bindings.propagate(parent);
-    }
 }

@@ -20,7 +20,7 @@ import org.reknit.script.Truth;
 public final class Node {
     private final int serial;
     private final TaskClass task;
-    private Node parent;
+    private final Node parent;
     private final String stepName;
     private final Step step;
     private final Object self;
@@ -80,8 +80,6 @@ public final class Node {
     public String taskId() { return task.id(); }
 
     public Node parent() { return parent; }
-
-    void reparent(Node newParent) { this.parent = newParent; }
 
     /** The step name in the parent's recipe; null for the goal. */
     public String stepName() { return stepName; }

@@ -23,7 +23,6 @@ import org.reknit.script.Truth;
  */
 public final class WorldReader {
     private static final Pattern PLAIN_ATOM = Pattern.compile("[a-z][A-Za-z0-9_]*");
-    private static final Pattern NUMBER = Pattern.compile("-?\\d+(\\.\\d+)?");
 
     private final World world;
     private final ScriptRuntime runtime;
@@ -141,9 +140,5 @@ public final class WorldReader {
             problems.add(e.describe());
             return null;
         }
-    }
-
-    static boolean isNumber(String s) {
-        return NUMBER.matcher(s).matches();
     }
 }

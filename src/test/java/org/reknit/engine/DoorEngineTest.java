@@ -49,7 +49,7 @@ class DoorEngineTest {
             assertEquals(Truth.FALSE, b.breakdown().node().evaluated(Condition.Kind.PRECONDITION));
             assertEquals(List.of("Pickup", "Unlock", "Open"), f.executedTasks());
             String tree = TreePrinter.print(f.engine.goal());
-            System.out.println(tree);
+            org.junit.jupiter.api.Assertions.assertTrue(tree.contains("walkthrough: Walkthrough            inapplicable pre F"), tree);
         }
     }
 }

@@ -33,7 +33,8 @@ class DoorRepairTest {
             List<String> inside = navigate.children().stream().map(n -> n.isRepairStep() ? "+" + n.taskId() : n.taskId()).toList();
             assertEquals(List.of("Unlock", "Open", "+Unlock", "+Open", "Walkthrough"), inside);
             assertEquals(NodeStatus.SUCCEEDED, f.engine.goal().status());
-            System.out.println(TreePrinter.print(f.engine.goal()));
+            String tree = TreePrinter.print(f.engine.goal());
+            assertTrue(tree.contains("+ unlock(door1) (repair 1)"), tree);
         }
     }
 
