@@ -69,6 +69,9 @@ public final class ExperimentCommand implements Callable<Integer> {
     @Option(names = "--threads", defaultValue = "2", description = "Worker threads, one runner each (default: ${DEFAULT-VALUE}).")
     int threads;
 
+    /** Trials as they end, one CSV row each; removed once the full results are written. */
+    static final String PARTIAL_TRIALS = "trials.partial.csv";
+
     private final Supplier<Supplier<TrialRunner>> runnerFactory;
     private final Supplier<Progress> progressFactory;
 
@@ -88,15 +91,21 @@ public final class ExperimentCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         PrintWriter stdout = spec.commandLine().getOut();
         ExperimentResults results;
-        try {
-            results = new Experiment(config, runnerFactory.get(), progressFactory.get()).run();
+        Path partial = out.resolve(PARTIAL_TRIALS);
+        try (PartialTrials sink = PartialTrials.open(partial)) {
+            results = new Experiment(config, runnerFactory.get(), progressFactory.get(), sink::append).run();
         } catch (UnsupportedOperationException e) {
             err.println("reknit experiment: cannot run trials: " + e.getMessage());
+            err.flush();
+            return EXIT_CANNOT_RUN;
+        } catch (IOException | java.io.UncheckedIOException e) {
+            err.println("reknit experiment: cannot write results to " + out + ": " + e.getMessage());
             err.flush();
             return EXIT_CANNOT_RUN;
         }
         try {
             List<Path> written = ResultFiles.write(out, results);
+            java.nio.file.Files.deleteIfExists(partial);
             for (Aggregate a : results.aggregates()) stdout.println(summary(a));
             stdout.println("wrote " + written.size() + " files to " + out + String.format(Locale.ROOT,
                     " (%d trials in %.1f s)", results.records().size(), results.wallSeconds()));

@@ -11,6 +11,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.Consumer;
 import java.util.function.Supplier;
 
 /**
@@ -23,11 +24,19 @@ public final class Experiment {
     private final Supplier<TrialRunner> runners;
     private final Progress progress;
     private final SyntheticModelGenerator generator;
+    private final Consumer<TrialRecord> onRecord;
 
     public Experiment(ExperimentConfig config, Supplier<TrialRunner> runners, Progress progress) {
+        this(config, runners, progress, r -> { });
+    }
+
+    /** {@code onRecord} gets each trial as it ends, from the worker threads, so a stopped run keeps what it did. */
+    public Experiment(ExperimentConfig config, Supplier<TrialRunner> runners, Progress progress,
+                      Consumer<TrialRecord> onRecord) {
         this.config = config;
         this.runners = runners;
         this.progress = progress;
+        this.onRecord = onRecord;
         this.generator = new SyntheticModelGenerator(config.bounds().maxRepairs());
     }
 
@@ -62,6 +71,7 @@ public final class Experiment {
                     try (TrialRunner runner = runners.get()) {
                         for (int i = next.getAndIncrement(); i < work.size() && !stop.get(); i = next.getAndIncrement()) {
                             records[i] = runOne(runner, work.get(i));
+                            onRecord.accept(records[i]);
                             progress.advanced(done.incrementAndGet());
                         }
                     } catch (RuntimeException | Error e) {

@@ -8,11 +8,24 @@ public final class ResultsCsv {
     private ResultsCsv() { }
 
     public static String trials(List<TrialRecord> records) {
+        StringBuilder out = new StringBuilder(trialsHeader());
+        for (TrialRecord r : records) out.append(trialRow(r));
+        return out.toString();
+    }
+
+    /** The header line of {@link #trials}, with its line end. */
+    public static String trialsHeader() {
         StringBuilder out = new StringBuilder();
         row(out, "shape", "level", "trial", "seed", "intended_kind", "intended_task", "event", "tasks", "operators",
                 "observed_kind", "repaired", "goal_succeeded", "candidates", "candidates_solved", "goal_distance",
                 "plan_length", "superseded", "repair_ms", "wall_ms", "error");
-        for (TrialRecord r : records) {
+        return out.toString();
+    }
+
+    /** One trial's line of {@link #trials}, with its line end. */
+    public static String trialRow(TrialRecord r) {
+        StringBuilder out = new StringBuilder();
+        {
             TrialOutcome o = r.outcome();
             row(out, r.shape().toString(), SyntheticModelGenerator.levelText(r.level()), String.valueOf(r.trialIndex()),
                     String.valueOf(r.seed()), r.intendedKind().label(), nullable(r.intendedTask()),

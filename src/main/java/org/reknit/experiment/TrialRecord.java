@@ -5,7 +5,7 @@ public record TrialRecord(Shape shape, double level, int trialIndex, long seed, 
                           String intendedTask, String eventAnchor, int taskCount, int operatorCount,
                           TrialOutcome outcome, double wallMillis) {
 
-    static TrialRecord of(GeneratedTrial trial, TrialOutcome outcome, double wallMillis) {
+    public static TrialRecord of(GeneratedTrial trial, TrialOutcome outcome, double wallMillis) {
         return new TrialRecord(trial.shape(), trial.level(), trial.trialIndex(), trial.seed(), trial.intendedKind(),
                 trial.brokenTaskId(), trial.disturbance().anchor(), trial.taskCount(), trial.operatorCount(),
                 outcome, wallMillis);
