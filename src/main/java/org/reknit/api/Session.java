@@ -98,7 +98,7 @@ public final class Session implements AutoCloseable {
     }
 
     private void start() {
-        TaskClass task = findGoal(scenario.goal());
+        TaskClass task = models.modelSet().findByName(scenario.goal());
         if (task == null) {
             List<String> ids = new ArrayList<>();
             for (TaskClass t : models.modelSet().tasks()) ids.add(t.id());
@@ -119,13 +119,6 @@ public final class Session implements AutoCloseable {
             }
         }
         goal = engine.start(task, inputs);
-    }
-
-    private TaskClass findGoal(String id) {
-        for (TaskClass t : models.modelSet().tasks()) {
-            if (t.ref().qualified().equals(id)) return t;
-        }
-        return models.modelSet().findById(id);
     }
 
     public Engine engine() { return engine; }

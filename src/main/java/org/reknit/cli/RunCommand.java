@@ -19,6 +19,7 @@ import org.reknit.api.ScenarioChecker;
 import org.reknit.api.ScenarioException;
 import org.reknit.api.ScenarioParser;
 import org.reknit.api.Session;
+import org.reknit.model.ModelSet;
 import org.reknit.model.TaskClass;
 import org.reknit.model.load.LoadResult;
 import org.reknit.script.GraalScriptRuntime;
@@ -166,22 +167,14 @@ public final class RunCommand implements Callable<Integer> {
     }
 
     private static List<String> checkScenario(Scenario scenario, LoadResult loaded, ScriptRuntime runtime) {
+        ModelSet models = loaded.modelSet();
         List<String> ids = new java.util.ArrayList<>();
-        java.util.Set<String> known = new java.util.HashSet<>();
-        for (TaskClass t : loaded.modelSet().tasks()) {
-            ids.add(t.id());
-            known.add(t.id());
-            known.add(t.ref().qualified());
-        }
-        java.util.function.Function<String, java.util.Collection<String>> inputsOf = id -> {
-            for (TaskClass t : loaded.modelSet().tasks()) {
-                if (t.id().equals(id) || t.ref().qualified().equals(id)) {
-                    return t.inputs().stream().map(org.reknit.model.Slot::name).toList();
-                }
-            }
-            return null;
+        for (TaskClass t : models.tasks()) ids.add(t.id());
+        java.util.function.Function<String, java.util.Collection<String>> inputsOf = name -> {
+            TaskClass t = models.findByName(name);
+            return t == null ? null : t.inputs().stream().map(org.reknit.model.Slot::name).toList();
         };
-        return ScenarioChecker.check(scenario, known::contains, ids, inputsOf, runtime);
+        return ScenarioChecker.check(scenario, name -> models.findByName(name) != null, ids, inputsOf, runtime);
     }
 
     private RunOptions options(Scenario scenario) {

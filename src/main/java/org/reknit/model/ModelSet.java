@@ -47,6 +47,17 @@ public final class ModelSet {
         return recipes.getOrDefault(ref, List.of());
     }
 
+    /**
+     * The task a scenario or command line names: its qualified name ({@code about#id}) or its local id
+     * (as {@link #findById}); null if none.
+     */
+    public TaskClass findByName(String name) {
+        for (TaskClass t : tasks.values()) {
+            if (t.ref().qualified().equals(name)) return t;
+        }
+        return findById(name);
+    }
+
     /** The first task with this local id, searching the last-loaded model first (the user's model). */
     public TaskClass findById(String id) {
         for (int i = models.size() - 1; i >= 0; i--) {

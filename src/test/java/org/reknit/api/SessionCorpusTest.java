@@ -33,6 +33,16 @@ class SessionCorpusTest {
     }
 
     @Test
+    void theGoalMayBeNamedByItsQualifiedName() {
+        Scenario goal = Scenario.forGoal("urn:disco.wpi.edu:models:Test#Repeating");
+        try (Session s = Session.open(discoAnd("Test.xml"), goal, RunOptions.defaults())) {
+            RunReport r = s.run();
+            assertEquals("Repeating", r.goal());
+            assertEquals(List.of("B", "C"), r.executed());
+        }
+    }
+
+    @Test
     void anUnknownGoalIsABadInputWithASuggestion() {
         LoadResult loaded = discoAnd("Test.xml");
         RunSetupException e = org.junit.jupiter.api.Assertions.assertThrows(RunSetupException.class,
