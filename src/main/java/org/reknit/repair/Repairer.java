@@ -177,7 +177,6 @@ public final class Repairer {
     }
 
     private List<PlannedStep> steps(List<GroundAction> plan, WorldSnapshot snapshot) {
-        ScriptRuntime runtime = engine.runtime();
         List<PlannedStep> steps = new ArrayList<>();
         for (GroundAction a : plan) {
             OperatorSchema schema = schemas.get(a.operator());
@@ -185,17 +184,11 @@ public final class Repairer {
             Map<String, Object> inputs = new LinkedHashMap<>();
             for (int i = 0; i < a.args().size() && i < schema.parameters().size(); i++) {
                 String symbol = a.args().get(i);
-                Object value = snapshot.valueOf(symbol);
-                if (value == null) value = runtime.fromJava(looksNumeric(symbol) ? (Object) Double.valueOf(symbol) : symbol);
-                inputs.put(schema.parameters().get(i).name(), value);
+                inputs.put(schema.parameters().get(i).name(), snapshot.valueOf(symbol));
             }
             steps.add(new PlannedStep(task, inputs, a.toString()));
         }
         return steps;
-    }
-
-    private static boolean looksNumeric(String s) {
-        return s.matches("-?\\d+(\\.\\d+)?");
     }
 
     private PlanningProblem problem(WorldSnapshot snapshot) {

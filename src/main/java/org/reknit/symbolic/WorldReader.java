@@ -22,6 +22,7 @@ import org.reknit.script.Truth;
  * each breakdown, since the world changes.
  */
 public final class WorldReader {
+    private static final Pattern NUMBER = Pattern.compile("-?\\d+(\\.\\d+)?");
     private static final Pattern PLAIN_ATOM = Pattern.compile("[a-z][A-Za-z0-9_]*");
 
     private final World world;
@@ -61,8 +62,20 @@ public final class WorldReader {
         List<GroundAtom> atoms = new ArrayList<>();
         for (World.Fluent f : world.fluents()) probe(f, byType, values, atoms, problems);
         SymbolicState state = SymbolicState.of(atoms);
-        WorldSnapshot.SymbolLookup lookup = v -> symbolOf(v, values);
-        return new WorldSnapshot(state, byType, values, problems, (System.nanoTime() - start) / 1000, lookup);
+        WorldSnapshot.SymbolLookup lookup = new WorldSnapshot.SymbolLookup() {
+            @Override
+            public String symbolOf(Object jsValue) {
+                return WorldReader.this.symbolOf(jsValue, values);
+            }
+
+            @Override
+            public Object valueOf(String symbol) {
+                Object v = values.get(symbol);
+                if (v != null) return v;
+                return runtime.fromJava(NUMBER.matcher(symbol).matches() ? (Object) Double.valueOf(symbol) : symbol);
+            }
+        };
+        return new WorldSnapshot(state, byType, problems, (System.nanoTime() - start) / 1000, lookup);
     }
 
     private String symbolOf(Object jsValue, Map<String, Object> values) {

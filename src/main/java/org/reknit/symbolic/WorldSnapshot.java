@@ -1,6 +1,5 @@
 package org.reknit.symbolic;
 
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
@@ -12,21 +11,23 @@ import java.util.Map;
 public final class WorldSnapshot {
     private final SymbolicState state;
     private final Map<String, List<String>> objectsByType;
-    private final Map<String, Object> valueOf;
     private final List<String> problems;
     private final long micros;
     private final SymbolLookup lookup;
 
-    /** Finds the symbol of a JS value: an object whose value is identical, else a primitive that stands for itself. */
+    /**
+     * Both directions between symbols and JS values: an object's symbol and its value, and a string or
+     * number that stands for itself.
+     */
     public interface SymbolLookup {
         String symbolOf(Object jsValue);
+
+        Object valueOf(String symbol);
     }
 
-    WorldSnapshot(SymbolicState state, Map<String, List<String>> objectsByType, Map<String, Object> valueOf,
-                  List<String> problems, long micros, SymbolLookup lookup) {
+    WorldSnapshot(SymbolicState state, Map<String, List<String>> objectsByType, List<String> problems, long micros, SymbolLookup lookup) {
         this.state = state;
         this.objectsByType = objectsByType;
-        this.valueOf = new LinkedHashMap<>(valueOf);
         this.problems = List.copyOf(problems);
         this.micros = micros;
         this.lookup = lookup;
@@ -36,8 +37,8 @@ public final class WorldSnapshot {
 
     public Map<String, List<String>> objectsByType() { return objectsByType; }
 
-    /** The JS value of an object symbol, or null if the symbol names no object. */
-    public Object valueOf(String symbol) { return valueOf.get(symbol); }
+    /** The JS value a symbol stands for: the object it names, else the number or string it spells. */
+    public Object valueOf(String symbol) { return lookup.valueOf(symbol); }
 
     public String symbolOf(Object jsValue) { return lookup.symbolOf(jsValue); }
 
