@@ -114,6 +114,12 @@ public final class PrologStripsPlanner implements Planner {
         if (unreachable != null) {
             return new PlanResult(Status.NO_PLAN, List.of(), 0, micros(start), "relaxed reachability: " + unreachable);
         }
+        int atLeast = task.planLengthLowerBound(problem.goal(), vocabulary);
+        if (atLeast > bounds.maxPlanLength()) {
+            return new PlanResult(Status.LIMIT_LENGTH, List.of(), 0, micros(start), "every plan has at least " + atLeast
+                    + " steps (relaxed planning graph and unique-achiever landmarks), more than the bound "
+                    + bounds.maxPlanLength());
+        }
         install(ruleClauses, world, world::ruleClauses);
         install(preconditionClauses, task, () -> ProblemTheory.derivedPreconditions(vocabulary, task));
         install(goalClauses, null, () -> ProblemTheory.goal(problem.goal(), vocabulary, task));

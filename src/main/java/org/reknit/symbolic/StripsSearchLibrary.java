@@ -30,7 +30,9 @@ public final class StripsSearchLibrary extends Library {
     private transient long deadlineNanos;
     private transient volatile Stop stop = Stop.NONE;
     private transient Struct[] atomTerms;
-    private transient List<Term> nextLayer = new ArrayList<>();
+    private transient int layerStart;
+    private transient int applicableState = -1;
+    private transient Term[] applicable = new Term[0];
     private transient GroundTask.FluentGoal fluentGoal;
 
     @Override
@@ -50,8 +52,9 @@ public final class StripsSearchLibrary extends Library {
         deadlineNanos = newDeadlineNanos;
         stop = Stop.NONE;
         atomTerms = new Struct[newTask.atoms().size()];
-        nextLayer = new ArrayList<>();
+        applicableState = -1;
         add(newTask.initial(), -1, -1);
+        layerStart = states.size();
     }
 
     /** Frees the per-search memory (the engine outlives searches). */
@@ -60,7 +63,8 @@ public final class StripsSearchLibrary extends Library {
         visited = new HashMap<>();
         task = null;
         atomTerms = null;
-        nextLayer = new ArrayList<>();
+        applicableState = -1;
+        applicable = new Term[0];
     }
 
     void stopForTime() {
@@ -106,17 +110,33 @@ public final class StripsSearchLibrary extends Library {
         return unify(s, new Int(0));
     }
 
-    public boolean rk_applicable_2(Term s, Term actions) {
-        BitSet st = state(s);
-        List<Term> out = new ArrayList<>();
+    public boolean rk_applicable_2(Term s, Term count) {
+        int handle = ((alice.tuprolog.Number) s.getTerm()).intValue();
+        BitSet st = states.get(handle);
         List<GroundOperator> ops = task.operators();
+        if (applicable.length < ops.size()) applicable = new Term[ops.size()];
+        int n = 0;
+        BitSet successor = new BitSet();
         for (int i = 0; i < ops.size(); i++) {
             GroundOperator op = ops.get(i);
-            if (holdsAll(st, op.pos()) && holdsNone(st, op.neg())) {
-                out.add(op.prologPre().isEmpty() ? new Int(i) : new Struct("d", new Int(i)));
-            }
+            if (!holdsAll(st, op.pos()) || !holdsNone(st, op.neg())) continue;
+            // an action leading to a state already generated would fail in rk_next: leave it out here,
+            // where it costs a bit-set copy rather than a round of Prolog resolution
+            successor.clear();
+            successor.or(st);
+            for (int d : op.del()) successor.clear(d);
+            for (int a : op.add()) successor.set(a);
+            if (visited.containsKey(successor)) continue;
+            applicable[n++] = op.prologPre().isEmpty() ? new Int(i) : new Struct("d", new Int(i));
         }
-        return unify(actions, PrologTerms.list(out));
+        applicableState = handle;
+        return unify(count, new Int(n));
+    }
+
+    public boolean rk_action_3(Term s, Term k, Term action) {
+        int handle = ((alice.tuprolog.Number) s.getTerm()).intValue();
+        if (handle != applicableState) throw new IllegalStateException("rk_action/3 before rk_applicable/2 for state " + handle);
+        return unify(action, applicable[((alice.tuprolog.Number) k.getTerm()).intValue()]);
     }
 
     public boolean rk_next_3(Term s, Term action, Term next) {
@@ -136,15 +156,13 @@ public final class StripsSearchLibrary extends Library {
             stop = Stop.TIME;
             return unify(next, new Struct("stop"));
         }
-        Int handle = new Int(add(successor, from, index));
-        nextLayer.add(handle);
-        return unify(next, handle);
+        return unify(next, new Int(add(successor, from, index)));
     }
 
-    public boolean rk_take_layer_1(Term layer) {
-        Struct list = PrologTerms.list(nextLayer);
-        nextLayer = new ArrayList<>();
-        return unify(layer, list);
+    public boolean rk_take_layer_2(Term from, Term to) {
+        int start = layerStart;
+        layerStart = states.size();
+        return unify(from, new Int(start)) && unify(to, new Int(layerStart));
     }
 
     /** The goal test when the goal is ground fluent literals only (the theory's goal/1 then calls this). */

@@ -50,6 +50,19 @@ class PrologStripsPlannerProperties {
         }
     }
 
+    @Property(tries = 300)
+    void theLengthLowerBoundNeverExceedsTheShortestPlan(@ForAll("seeds") long seed) {
+        for (PlanningProblem problem : java.util.List.of(RandomProblems.generate(seed), RandomProblems.generateWithRules(seed))) {
+            BreadthFirstReference.Answer reference = BreadthFirstReference.solve(problem, 100_000);
+            if (!reference.solvable()) continue;
+            PlanningWorld world = PlanningWorld.of(problem);
+            GroundTask task = world.task(problem, world.relevant(problem.goal()));
+            int atLeast = task.planLengthLowerBound(problem.goal(), world.vocabulary());
+            assertTrue(atLeast <= reference.shortest(), "seed " + seed + ": bound " + atLeast + ", shortest plan "
+                    + reference.shortest());
+        }
+    }
+
     @Property(tries = 100)
     void aLengthBoundIsNeverReportedAsNoPlan(@ForAll("seeds") long seed) {
         PlanningProblem problem = RandomProblems.generate(seed);

@@ -21,6 +21,34 @@ class PrologStripsPlannerTest {
         assertEquals(expected, r.plan().toString());
     }
 
+    /** Operators s1..sn: s_i needs c(i-1) and adds c(i); only c0 holds at first. */
+    private static PlanningProblem chain(int n, String goal) {
+        List<OperatorSchema> ops = new java.util.ArrayList<>();
+        for (int i = 1; i <= n; i++) ops.add(Strips.op("s" + i, "", "c" + (i - 1), "c" + i, ""));
+        return Strips.problem(Strips.objects(), ops, "c0", goal);
+    }
+
+    @Test
+    void aChainLongerThanTheBoundIsRefusedWithoutSearching() {
+        PlanResult r = planner.plan(chain(10, "c10"), new PlannerBounds(8, 20_000, 2_000));
+        assertEquals(Status.LIMIT_LENGTH, r.status(), r.toString());
+        assertEquals(0, r.statesGenerated(), r.toString());
+        assertTrue(r.detail().contains("at least 10 steps"), r.detail());
+        assertEquals(10, planner.plan(chain(10, "c10"), new PlannerBounds(10, 20_000, 2_000)).plan().size());
+    }
+
+    @Test
+    void landmarksBoundGoalsThatTheRelaxedGraphReachesEarly() {
+        // three independent one-step goals: h_max says 1, the three unique producers say 3
+        PlanningProblem p = Strips.problem(Strips.objects(),
+                List.of(Strips.op("a", "", "", "ga", ""), Strips.op("b", "", "", "gb", ""), Strips.op("c", "", "", "gc", "")),
+                "", "ga, gb, gc");
+        PlanResult refused = planner.plan(p, new PlannerBounds(2, 20_000, 2_000));
+        assertEquals(Status.LIMIT_LENGTH, refused.status(), refused.toString());
+        assertEquals(0, refused.statesGenerated(), refused.toString());
+        assertPlan("[a, b, c]", planner.plan(p, new PlannerBounds(3, 20_000, 2_000)));
+    }
+
     @Test
     void doorIsUnlockedThenOpened() {
         assertPlan("[unlock(door1), open(door1)]", plan(Problems.door()));
