@@ -15,6 +15,7 @@ import org.reknit.model.TaskClass;
 import org.reknit.script.CompiledScript;
 import org.reknit.script.ScriptFailure;
 import org.reknit.script.ScriptMode;
+import org.reknit.script.ScriptRequest;
 import org.reknit.script.ScriptRuntime;
 import org.reknit.script.Truth;
 import org.reknit.trace.EventStream;
@@ -116,9 +117,9 @@ final class ConditionEvaluator {
         if (!condition.hasScript()) {
             p = new Prepared(null, List.of(), null);
         } else {
-            String origin = condition.location() + ": " + label(condition.kind()) + " of " + task.id();
+            ScriptRequest r = request(task, condition);
             try {
-                CompiledScript script = runtime.compile(condition.script().strip(), ScriptMode.EXPRESSION, THIS_ONLY, origin);
+                CompiledScript script = runtime.compile(r.source(), r.mode(), r.parameters(), r.origin());
                 // Task@strict=false turns CETask's strict rule off for that task's conditions.
                 boolean strict = !Boolean.FALSE.equals(properties.flag(task.id() + "@strict"));
                 p = new Prepared(script, strict ? strictSlots(task, condition.script()) : List.of(), null);
@@ -128,6 +129,12 @@ final class ConditionEvaluator {
         }
         prepared.put(condition, p);
         return p;
+    }
+
+    /** How a condition of {@code task} with a script is compiled (also ahead of time, by the engine). */
+    static ScriptRequest request(TaskClass task, Condition condition) {
+        return new ScriptRequest(condition.script().strip(), ScriptMode.EXPRESSION, THIS_ONLY,
+                condition.location() + ": " + label(condition.kind()) + " of " + task.id());
     }
 
     /** The declared slots of the task that the source mentions as {@code $this.slot}. */

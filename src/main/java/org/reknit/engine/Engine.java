@@ -99,6 +99,7 @@ public final class Engine {
     /** Makes {@code task} the goal; {@code inputs} are JS values for its slots. */
     public Node start(TaskClass task, Map<String, Object> inputs) {
         if (goal != null) throw new IllegalStateException("the engine already has a goal");
+        precompileScripts();
         goal = newNode(task, agenda, null, null, false);
         for (Map.Entry<String, Object> e : inputs.entrySet()) runtime.put(goal.self(), e.getKey(), e.getValue());
         agenda.decomposition.add(goal);
@@ -106,6 +107,21 @@ public final class Engine {
     }
 
     public Node goal() { return goal; }
+
+    /** The model's conditions and grounding scripts in one batch: one parse instead of thousands (ScriptRuntime#precompile). */
+    private void precompileScripts() {
+        List<org.reknit.script.ScriptRequest> requests = new ArrayList<>();
+        for (TaskClass t : models.tasks()) {
+            for (org.reknit.model.Condition c : java.util.Arrays.asList(t.precondition(), t.postcondition())) {
+                if (c != null && c.hasScript()) requests.add(ConditionEvaluator.request(t, c));
+            }
+            for (org.reknit.model.Recipe r : models.recipesFor(t.ref())) {
+                if (r.applicable() != null && r.applicable().hasScript()) requests.add(ConditionEvaluator.request(t, r.applicable()));
+            }
+            requests.addAll(occurrences.requests(t));
+        }
+        runtime.precompile(requests);
+    }
 
     /** The hidden root above the goal; repair plans for the goal's own precondition are spliced under it. */
     Node agenda() { return agenda; }

@@ -5,9 +5,11 @@ import java.util.List;
 import org.reknit.model.Condition;
 import org.reknit.model.Script;
 import org.reknit.model.Slot;
+import org.reknit.model.TaskClass;
 import org.reknit.script.CompiledScript;
 import org.reknit.script.ScriptFailure;
 import org.reknit.script.ScriptMode;
+import org.reknit.script.ScriptRequest;
 import org.reknit.script.ScriptRuntime;
 import org.reknit.script.Truth;
 import org.reknit.trace.EventStream;
@@ -35,6 +37,26 @@ final class Occurrences {
         this.groundingScripts = groundingScripts;
     }
 
+    /** The scripts that ground {@code task} as {@link #ground} compiles them: the first candidate and its applicability. */
+    List<ScriptRequest> requests(TaskClass task) {
+        List<Script> candidates = groundingScripts.candidates(task);
+        if (candidates.isEmpty()) return List.of();
+        Script s = candidates.get(0);
+        List<ScriptRequest> out = new java.util.ArrayList<>(2);
+        out.add(groundingRequest(s, task));
+        if (s.applicable() != null && !s.applicable().isBlank()) out.add(applicabilityRequest(s, task));
+        return out;
+    }
+
+    private static ScriptRequest groundingRequest(Script s, TaskClass task) {
+        return new ScriptRequest(s.text(), ScriptMode.PROGRAM, THIS_ONLY, s.location() + ": grounding script of " + task.id());
+    }
+
+    private static ScriptRequest applicabilityRequest(Script s, TaskClass task) {
+        return new ScriptRequest(s.applicable().strip(), ScriptMode.EXPRESSION, THIS_ONLY,
+                s.location() + ": script applicability of " + task.id());
+    }
+
     /** Whether a script (or built-in behaviour) ran, and its failure message, or null. */
     record Ran(boolean script, String failure) { }
 
@@ -44,8 +66,8 @@ final class Occurrences {
         for (Script s : groundingScripts.candidates(n.task())) {
             if (s.applicable() != null && !s.applicable().isBlank() && scriptDisabled(n, s)) break;
             try {
-                CompiledScript cs = runtime.compile(s.text(), ScriptMode.PROGRAM, THIS_ONLY,
-                        s.location() + ": grounding script of " + n.taskId());
+                ScriptRequest r = groundingRequest(s, n.task());
+                CompiledScript cs = runtime.compile(r.source(), r.mode(), r.parameters(), r.origin());
                 runtime.call(cs, n.self());
                 return new Ran(true, null);
             } catch (ScriptFailure f) {
@@ -111,8 +133,8 @@ final class Occurrences {
 
     private boolean scriptDisabled(Node n, Script s) {
         try {
-            CompiledScript cs = runtime.compile(s.applicable().strip(), ScriptMode.EXPRESSION, THIS_ONLY,
-                    s.location() + ": script applicability of " + n.taskId());
+            ScriptRequest r = applicabilityRequest(s, n.task());
+            CompiledScript cs = runtime.compile(r.source(), r.mode(), r.parameters(), r.origin());
             return runtime.condition(cs, n.self()) == Truth.FALSE;
         } catch (ScriptFailure f) {
             events.emit(new EngineEvents.ScriptError(n.path(), n.taskId(), "script applicability", f.getMessage()));

@@ -13,10 +13,20 @@ final class FailureTranslator {
 
     private final JsHelpers helpers;
     private final long timeoutMillis;
+    private final SourceMap sources;
 
-    FailureTranslator(JsHelpers helpers, long timeoutMillis) {
+    /** Where a frame is in the user's own scripts, when its source holds several of them. */
+    interface SourceMap {
+        /** The user's source name and line for this frame, or null when the frame's own are right. */
+        Frame user(String sourceName, int line);
+    }
+
+    record Frame(String sourceName, int line) { }
+
+    FailureTranslator(JsHelpers helpers, long timeoutMillis, SourceMap sources) {
         this.helpers = helpers;
         this.timeoutMillis = timeoutMillis;
+        this.sources = sources;
     }
 
     ScriptFailure timeout(String origin) {
@@ -104,16 +114,20 @@ final class FailureTranslator {
     }
 
     /** " (line N)" in the user's own source, " (in NAME, line N)" in another one, or "". */
-    private static String where(PolyglotException e, String sourceName) {
+    private String where(PolyglotException e, String sourceName) {
         for (PolyglotException.StackFrame frame : e.getPolyglotStackTrace()) {
             SourceSection section = frame.getSourceLocation();
             if (!frame.isGuestFrame() || section == null || section.getSource().isInternal()) {
                 continue;
             }
             String name = section.getSource().getName();
-            return name.equals(sourceName)
-                    ? " (line " + section.getStartLine() + ")"
-                    : " (in " + name + ", line " + section.getStartLine() + ")";
+            int line = section.getStartLine();
+            Frame user = sources.user(name, line);
+            if (user != null) {
+                name = user.sourceName();
+                line = user.line();
+            }
+            return name.equals(sourceName) ? " (line " + line + ")" : " (in " + name + ", line " + line + ")";
         }
         return "";
     }

@@ -35,6 +35,9 @@ public final class GraalScriptRuntime implements ScriptRuntime {
     private final Map<FunctionKey, Value> functions = new HashMap<>();
     private final Map<ScriptKey, GraalCompiledScript> scripts = new HashMap<>();
     private int compilations;
+    private int batches;
+    /** For each precompiled batch (by source name): the first line of each function and its origin. */
+    private final Map<String, java.util.TreeMap<Integer, String>> batchOrigins = new HashMap<>();
     private int depth;
     private boolean closed;
 
@@ -62,7 +65,7 @@ public final class GraalScriptRuntime implements ScriptRuntime {
             throw e;
         }
         long millis = policy.timeout() == null ? 0 : policy.timeout().toMillis();
-        this.failures = new FailureTranslator(helpers, millis);
+        this.failures = new FailureTranslator(helpers, millis, this::userFrame);
         this.watchdog = millis > 0 ? new Watchdog(context, policy.timeout(), "reknit-script-watchdog") : null;
     }
 
@@ -129,6 +132,69 @@ public final class GraalScriptRuntime implements ScriptRuntime {
         return script;
     }
 
+    @Override
+    public void precompile(List<ScriptRequest> requests) {
+        requireOpen();
+        Map<FunctionKey, String> pending = new java.util.LinkedHashMap<>();
+        for (ScriptRequest r : requests) {
+            List<String> params;
+            try {
+                params = checkedParameters(r.parameters());
+            } catch (IllegalArgumentException e) {
+                continue;
+            }
+            FunctionKey key = new FunctionKey(r.mode(), params, r.source());
+            if (functions.containsKey(key) || pending.containsKey(key)) continue;
+            // In the batch, a body that closes its wrapper early would run code at once. Closing a function
+            // body takes a '}' of the user's own (every wrapper '}' is preceded by its own '{'), so only
+            // bodies with one must first parse on their own; a syntax error is left for compile() to report.
+            if (key.source().indexOf('}') >= 0 && !CheckedBodies.passed(checkedKey(key))
+                    && bodyError(key.source(), key.mode(), key.parameters()).isPresent()) {
+                continue;
+            }
+            pending.put(key, r.origin());
+        }
+        if (pending.isEmpty()) return;
+        StringBuilder text = new StringBuilder("[\n");
+        java.util.TreeMap<Integer, String> starts = new java.util.TreeMap<>();
+        int line = 2;
+        for (Map.Entry<FunctionKey, String> e : pending.entrySet()) {
+            String wrapper = wrap(e.getKey().source(), e.getKey().mode(), e.getKey().parameters());
+            starts.put(line, e.getValue());
+            text.append(wrapper).append(",\n");
+            line += lineCount(wrapper);
+        }
+        text.append("]");
+        String name = "reknit-precompiled-" + (++batches);
+        Value array;
+        try {
+            array = context.eval(Source.newBuilder("js", text.toString(), name).buildLiteral());
+        } catch (PolyglotException e) {
+            return; // some wrapper does not parse after all: compile() will say which, one by one
+        }
+        if (!array.hasArrayElements() || array.getArraySize() != pending.size()) return; // bodies ran together
+        batchOrigins.put(name, starts);
+        int i = 0;
+        for (FunctionKey key : pending.keySet()) {
+            Value function = array.getArrayElement(i++);
+            if (!function.canExecute()) continue;
+            functions.put(key, function);
+            compilations++;
+        }
+    }
+
+    private CheckedBodies.Key checkedKey(FunctionKey key) {
+        return new CheckedBodies.Key(policy.trusted(), key.mode(), key.parameters(), key.source());
+    }
+
+    /** A frame in a precompiled batch, as the origin and line of the script the user wrote; null otherwise. */
+    private FailureTranslator.Frame userFrame(String sourceName, int line) {
+        java.util.TreeMap<Integer, String> starts = batchOrigins.get(sourceName);
+        if (starts == null) return null;
+        Map.Entry<Integer, String> start = starts.floorEntry(line);
+        return start == null ? null : new FailureTranslator.Frame(start.getValue(), line - start.getKey() + 1);
+    }
+
     private static List<String> checkedParameters(List<String> parameters) {
         List<String> params = List.copyOf(parameters);
         for (String p : params) {
@@ -145,14 +211,18 @@ public final class GraalScriptRuntime implements ScriptRuntime {
     private Value evaluateWrapper(FunctionKey key, String origin) {
         Source wrapper = Source.newBuilder("js", wrap(key.source(), key.mode(), key.parameters()), origin).buildLiteral();
         int userLines = lineCount(key.source());
-        try {
-            context.parse(wrapper);
-        } catch (PolyglotException e) {
-            throw failures.translate(e, origin, origin, userLines);
+        CheckedBodies.Key checked = checkedKey(key);
+        if (!CheckedBodies.passed(checked)) {
+            try {
+                context.parse(wrapper);
+            } catch (PolyglotException e) {
+                throw failures.translate(e, origin, origin, userLines);
+            }
+            bodyError(key.source(), key.mode(), key.parameters()).ifPresent(message -> {
+                throw new ScriptFailure(ScriptFailure.Reason.SYNTAX, origin, message);
+            });
+            CheckedBodies.pass(checked);
         }
-        bodyError(key.source(), key.mode(), key.parameters()).ifPresent(message -> {
-            throw new ScriptFailure(ScriptFailure.Reason.SYNTAX, origin, message);
-        });
         try {
             Value function = context.eval(wrapper);
             compilations++;

@@ -14,6 +14,15 @@ public interface ScriptRuntime extends AutoCloseable {
     /** Compiles (or returns the cached compilation of) a source as a function of {@code parameters}. */
     CompiledScript compile(String source, ScriptMode mode, List<String> parameters, String origin);
 
+    /**
+     * Compiles many scripts at once, ahead of the {@link #compile} calls that will then find them done:
+     * one parse instead of one per script, which is most of the cost of loading a large model. Best
+     * effort: a script that would fail to compile is left out, and {@link #compile} reports it where it
+     * always does. A runtime may do nothing here.
+     */
+    default void precompile(List<ScriptRequest> requests) {
+    }
+
     /** Calls a compiled script; for an expression the result is its value, for a program undefined. */
     Object call(CompiledScript script, Object... arguments);
 

@@ -12,6 +12,7 @@ import org.reknit.model.World;
 import org.reknit.script.CompiledScript;
 import org.reknit.script.ScriptFailure;
 import org.reknit.script.ScriptMode;
+import org.reknit.script.ScriptRequest;
 import org.reknit.script.ScriptRuntime;
 import org.reknit.script.Truth;
 
@@ -59,6 +60,7 @@ public final class WorldReader {
                 byType.computeIfAbsent(g.type(), k -> new ArrayList<>()).add(key);
             }
         }
+        if (compiled.isEmpty()) runtime.precompile(world.fluents().stream().map(WorldReader::probeRequest).toList());
         List<GroundAtom> atoms = new ArrayList<>();
         for (World.Fluent f : world.fluents()) probe(f, byType, values, atoms, problems);
         SymbolicState state = SymbolicState.of(atoms);
@@ -104,11 +106,11 @@ public final class WorldReader {
                 domains.add(byType.getOrDefault(v.type(), List.of()));
             }
         }
-        String origin = f.location() + ": probe of " + pattern;
         CompiledScript script;
         try {
+            ScriptRequest r = probeRequest(f);
             script = compiled.computeIfAbsent("probe:" + variables + ":" + f.probe(),
-                    k -> runtime.compile(f.probe().strip(), ScriptMode.EXPRESSION, variables, origin));
+                    k -> runtime.compile(r.source(), r.mode(), r.parameters(), r.origin()));
         } catch (ScriptFailure e) {
             problems.add(e.describe());
             return;
@@ -128,6 +130,13 @@ public final class WorldReader {
             while (i >= 0 && ++index[i] == domains.get(i).size()) index[i--] = 0;
             if (i < 0) return;
         }
+    }
+
+    /** How a fluent's probe is compiled: a function of the fluent's variables, in order. */
+    private static ScriptRequest probeRequest(World.Fluent f) {
+        List<String> variables = new ArrayList<>();
+        for (Term t : f.pattern().args()) if (t instanceof Term.Variable v) variables.add(v.name());
+        return new ScriptRequest(f.probe().strip(), ScriptMode.EXPRESSION, variables, f.location() + ": probe of " + f.pattern());
     }
 
     private static GroundAtom ground(Atom pattern, List<List<String>> domains, int[] index) {
