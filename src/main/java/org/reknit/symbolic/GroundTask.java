@@ -75,9 +75,42 @@ final class GroundTask {
     }
 
     static GroundTask build(PlanningProblem problem, Vocabulary vocabulary, RelevanceFilter.Relevant relevant) {
+        return build(problem, vocabulary, relevant, new Groundings());
+    }
+
+    /**
+     * The ground actions of each operator schema with all their effects, kept by a world for the many
+     * goals asked of it: each goal's task only drops the effects on predicates irrelevant to it.
+     */
+    static final class Groundings {
+        private final Map<OperatorSchema, List<Candidate>> bySchema = new java.util.IdentityHashMap<>();
+        private int actions;
+
+        private List<Candidate> of(OperatorSchema op, PlanningProblem problem, Vocabulary vocabulary) {
+            List<Candidate> ground = bySchema.get(op);
+            if (ground == null) {
+                ground = new ArrayList<>();
+                ground(op, problem, vocabulary, null, ground);
+                if (actions + ground.size() <= MAX_GROUND_ACTIONS) {
+                    bySchema.put(op, ground);
+                    actions += ground.size();
+                }
+            }
+            return ground;
+        }
+    }
+
+    static GroundTask build(PlanningProblem problem, Vocabulary vocabulary, RelevanceFilter.Relevant relevant,
+                            Groundings groundings) {
         Set<String> keep = relevant.predicates();
         List<Candidate> candidates = new ArrayList<>();
-        for (OperatorSchema op : relevant.operators()) ground(op, problem, vocabulary, keep, candidates);
+        for (OperatorSchema op : relevant.operators()) {
+            for (Candidate c : groundings.of(op, problem, vocabulary)) candidates.add(c.keeping(keep));
+            if (candidates.size() > MAX_GROUND_ACTIONS) {
+                throw new IllegalArgumentException("more than " + MAX_GROUND_ACTIONS
+                        + " ground actions; too many objects for the operators' parameters");
+            }
+        }
 
         Set<GroundAtom> start = new TreeSet<>();
         for (GroundAtom a : problem.initial()) if (keep.contains(a.indicator())) start.add(a);
@@ -251,9 +284,18 @@ final class GroundTask {
         return true;
     }
 
+    /** The ids of the atoms that have one, each once, in order (a loop: this runs for every ground action). */
     private static int[] idsOf(List<GroundAtom> list, Map<GroundAtom, Integer> ids) {
-        return list.stream().map(ids::get).filter(java.util.Objects::nonNull).mapToInt(Integer::intValue)
-                .distinct().toArray();
+        int[] out = new int[list.size()];
+        int n = 0;
+        for (GroundAtom a : list) {
+            Integer id = ids.get(a);
+            if (id == null) continue;
+            boolean seen = false;
+            for (int k = 0; k < n && !seen; k++) seen = out[k] == id;
+            if (!seen) out[n++] = id;
+        }
+        return n == out.length ? out : java.util.Arrays.copyOf(out, n);
     }
 
     /** The delete-relaxation fixpoint, counter based: marks the candidates whose fluent preconditions become reachable. */
@@ -263,8 +305,10 @@ final class GroundTask {
         Map<GroundAtom, List<Integer>> waiting = new HashMap<>();
         ArrayDeque<Integer> ready = new ArrayDeque<>();
         for (int i = 0; i < candidates.size(); i++) {
-            List<GroundAtom> pos = candidates.get(i).pos.stream().distinct().toList();
-            for (GroundAtom a : pos) {
+            List<GroundAtom> pos = candidates.get(i).pos;
+            for (int q = 0; q < pos.size(); q++) {
+                GroundAtom a = pos.get(q);
+                if (pos.subList(0, q).contains(a)) continue;
                 if (!reached.contains(a)) {
                     missing[i]++;
                     waiting.computeIfAbsent(a, k -> new ArrayList<>()).add(i);
@@ -287,7 +331,25 @@ final class GroundTask {
     }
 
     private record Candidate(GroundAction action, List<GroundAtom> pos, List<GroundAtom> neg,
-                             List<GroundOperator.GroundLiteral> prologPre, List<GroundAtom> add, List<GroundAtom> del) { }
+                             List<GroundOperator.GroundLiteral> prologPre, List<GroundAtom> add, List<GroundAtom> del) {
+        /** This action with its effects on other predicates than {@code keep} left out. */
+        Candidate keeping(Set<String> keep) {
+            List<GroundAtom> a = only(add, keep);
+            List<GroundAtom> d = only(del, keep);
+            return a == add && d == del ? this : new Candidate(action, pos, neg, prologPre, a, d);
+        }
+
+        private static List<GroundAtom> only(List<GroundAtom> atoms, Set<String> keep) {
+            for (GroundAtom x : atoms) {
+                if (!keep.contains(x.indicator())) {
+                    List<GroundAtom> kept = new ArrayList<>(atoms.size());
+                    for (GroundAtom y : atoms) if (keep.contains(y.indicator())) kept.add(y);
+                    return kept;
+                }
+            }
+            return atoms;
+        }
+    }
 
     private static void ground(OperatorSchema op, PlanningProblem problem, Vocabulary vocabulary, Set<String> keep,
                                List<Candidate> out) {
@@ -333,9 +395,9 @@ final class GroundTask {
             }
         }
         List<GroundAtom> add = new ArrayList<>();
-        for (Atom a : op.addEffects()) if (keep.contains(a.indicator())) add.add(substitute(a, binding));
+        for (Atom a : op.addEffects()) if (keep == null || keep.contains(a.indicator())) add.add(substitute(a, binding));
         List<GroundAtom> del = new ArrayList<>();
-        for (Atom a : op.deleteEffects()) if (keep.contains(a.indicator())) del.add(substitute(a, binding));
+        for (Atom a : op.deleteEffects()) if (keep == null || keep.contains(a.indicator())) del.add(substitute(a, binding));
         return new Candidate(new GroundAction(op.name(), args), pos, neg, prolog, add, del);
     }
 

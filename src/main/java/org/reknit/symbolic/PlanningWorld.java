@@ -35,6 +35,7 @@ final class PlanningWorld {
     private final ProblemTheory ruleClauses;
     private final LinkedHashMap<TaskKey, GroundTask> tasks = new LinkedHashMap<>(64, 0.75f, true);
     private int cachedGroundActions;
+    private final GroundTask.Groundings groundings = new GroundTask.Groundings();
 
     private record TaskKey(BitSet operators, Set<String> predicates) { }
 
@@ -82,7 +83,7 @@ final class PlanningWorld {
         TaskKey key = new TaskKey(relevant.chosen(), Set.copyOf(relevant.predicates()));
         GroundTask task = tasks.get(key);
         if (task == null) {
-            task = GroundTask.build(problem, vocabulary, relevant);
+            task = GroundTask.build(problem, vocabulary, relevant, groundings);
             int size = task.operators().size();
             if (size <= MAX_CACHED_GROUND_ACTIONS) {
                 java.util.Iterator<GroundTask> eldest = tasks.values().iterator();
