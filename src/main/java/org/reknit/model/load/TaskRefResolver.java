@@ -2,8 +2,11 @@ package org.reknit.model.load;
 
 import java.util.ArrayList;
 import java.util.HashMap;
+import java.util.HashSet;
+import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import org.reknit.model.Recipe;
 import org.reknit.model.Script;
 import org.reknit.model.SourceLocation;
@@ -19,11 +22,21 @@ import org.reknit.model.TaskRef;
  */
 final class TaskRefResolver {
     private final Map<String, TaskModel> byUri = new HashMap<>();
+    /** Task ids per model: TaskModel.task scans the list, which made resolving a large model quadratic. */
+    private final Map<TaskModel, Set<String>> idsByModel = new IdentityHashMap<>();
     private final Diagnostics diagnostics;
 
     private TaskRefResolver(List<TaskModel> models, Diagnostics diagnostics) {
         this.diagnostics = diagnostics;
         for (TaskModel m : models) byUri.putIfAbsent(m.about(), m);
+    }
+
+    private boolean defines(TaskModel model, String id) {
+        return idsByModel.computeIfAbsent(model, m -> {
+            Set<String> ids = new HashSet<>();
+            for (TaskClass t : m.tasks()) ids.add(t.id());
+            return ids;
+        }).contains(id);
     }
 
     static List<TaskModel> resolve(List<TaskModel> models, Diagnostics diagnostics) {
@@ -37,7 +50,7 @@ final class TaskRefResolver {
     private TaskRef canonical(TaskRef ref, SourceLocation at) {
         if (ref == null) return null;
         TaskModel target = byUri.get(ref.modelUri());
-        if (target == null || target.task(ref.id()) != null) return ref;
+        if (target == null || defines(target, ref.id())) return ref;
         String dollar = ref.id().replace('.', '$');
         List<TaskRef> found = new ArrayList<>();
         for (TaskClass t : target.tasks()) {
