@@ -47,11 +47,14 @@ final class DocumentReader {
         this.limits = limits;
     }
 
-    /** The model, or null when the file cannot be read as a task model at all. */
-    TaskModel read(byte[] content, Map<String, String> properties) {
+    /**
+     * The model, or null when the file cannot be read as a task model at all. The schema check sees the
+     * document as it is read.
+     */
+    TaskModel read(byte[] content, Map<String, String> properties, SchemaFeed schema) {
         try {
             XMLStreamReader reader = factory().createXMLStreamReader(new ByteArrayInputStream(content));
-            in = new XmlCursor(reader, file, limits.maxDepth());
+            in = new XmlCursor(reader, file, limits.maxDepth(), schema);
             in.toRoot();
             ns = reader.getNamespaceURI();
             if (!"taskModel".equals(reader.getLocalName()) || ns == null || !Namespaces.TASK_MODEL.contains(ns)) {

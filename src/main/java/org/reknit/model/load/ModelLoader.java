@@ -73,9 +73,10 @@ public final class ModelLoader {
         List<TaskModel> models = new ArrayList<>();
         for (Source s : sources) {
             DocumentReader reader = new DocumentReader(s.name, diagnostics, limits);
-            TaskModel model = reader.read(s.content, s.properties);
+            SchemaFeed schema = SchemaCheck.feed(s.name);
+            TaskModel model = reader.read(s.content, s.properties, schema);
             if (model == null) continue; // not a task model at all: a schema check would only repeat that
-            SchemaCheck.check(s.name, s.content, reader.namespace(), diagnostics);
+            schema.reportTo(diagnostics, reader.namespace());
             models.add(model);
         }
         List<TaskModel> resolved = TaskRefResolver.resolve(models, diagnostics);

@@ -7,19 +7,21 @@ import javax.xml.stream.XMLStreamReader;
 import org.reknit.model.SourceLocation;
 
 /**
- * A StAX reader that counts element depth, refuses DOCTYPE and turns parser exceptions into located
- * {@link FatalModelProblem}s with a plain message.
+ * A StAX reader that counts element depth, refuses DOCTYPE, turns parser exceptions into located
+ * {@link FatalModelProblem}s with a plain message, and shows every event it passes to the schema check.
  */
 final class XmlCursor {
     private final XMLStreamReader reader;
     private final String file;
     private final int maxDepth;
+    private final SchemaFeed schema;
     private int depth;
 
-    XmlCursor(XMLStreamReader reader, String file, int maxDepth) {
+    XmlCursor(XMLStreamReader reader, String file, int maxDepth, SchemaFeed schema) {
         this.reader = reader;
         this.file = file;
         this.maxDepth = maxDepth;
+        this.schema = schema;
     }
 
     XMLStreamReader reader() {
@@ -46,6 +48,7 @@ final class XmlCursor {
                 throw new FatalModelProblem(here(), "elements are nested more than " + maxDepth + " levels deep");
             }
             if (event == XMLStreamConstants.END_ELEMENT) depth--;
+            schema.event(reader, event);
             return event;
         } catch (XMLStreamException e) {
             throw notWellFormed(e);

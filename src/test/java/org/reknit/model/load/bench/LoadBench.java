@@ -2,9 +2,6 @@ package org.reknit.model.load.bench;
 
 import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
-import java.lang.reflect.Method;
-import java.net.URL;
-import java.net.URLClassLoader;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -87,19 +84,11 @@ public final class LoadBench {
         }
     }
 
-    /** The loader of another build, in its own class loader so that its classes do not mix with this build's. */
     private static final class Baseline implements Loader {
-        private final Class<?> loaderClass;
-        private final Method loadString;
-        private final Method ok;
+        private final BaselineLoader loader;
 
         Baseline(Path classes) throws Exception {
-            URL[] urls = {classes.toUri().toURL()};
-            ClassLoader parent = LoadBench.class.getClassLoader().getParent();
-            ClassLoader cl = new URLClassLoader(urls, parent);
-            loaderClass = cl.loadClass("org.reknit.model.load.ModelLoader");
-            loadString = loaderClass.getMethod("loadString", String.class, String.class);
-            ok = cl.loadClass("org.reknit.model.load.LoadResult").getMethod("ok");
+            loader = new BaselineLoader(classes);
         }
 
         @Override
@@ -109,8 +98,7 @@ public final class LoadBench {
 
         @Override
         public void load(String name, String xml) throws Exception {
-            Object r = loadString.invoke(loaderClass.getConstructor().newInstance(), name, xml);
-            if (!(Boolean) ok.invoke(r)) throw new IllegalStateException("the baseline loader reports errors");
+            if (!loader.loadsWithoutErrors(name, xml)) throw new IllegalStateException("the baseline loader reports errors");
         }
     }
 }
