@@ -12,7 +12,9 @@ import java.util.Map;
  *       {@code meanDistance}, {@code meanPlanLength}, {@code meanSuperseded} over the repaired ones;</li>
  *   <li>{@code observedKinds} counts the first breakdowns of the trials that ran, {@code NONE} included;
  *       {@code intendedKinds} what the generator meant; {@code asIntended} how many matched;</li>
- *   <li>{@code meanWallMillis}: wall time per trial, generation and running included.</li>
+ *   <li>{@code meanWallMillis}: wall time per trial, generation and running included;</li>
+ *   <li>{@code clockStops}: planner calls ended by the clock, summed over the trials that ran (0 means
+ *       the point does not depend on the machine's speed).</li>
  * </ul>
  */
 public record Aggregate(Shape shape, double level, int trials, int errors, int breakdowns, int repaired,
@@ -21,7 +23,7 @@ public record Aggregate(Shape shape, double level, int trials, int errors, int b
                         double meanDistance, double meanPlanLength, double meanSuperseded,
                         double repairMillisMedian, double repairMillisP95,
                         Map<TrialBreakdown, Integer> observedKinds, Map<TrialBreakdown, Integer> intendedKinds,
-                        int asIntended, double meanWallMillis) {
+                        int asIntended, double meanWallMillis, long clockStops) {
     public Aggregate {
         observedKinds = Map.copyOf(observedKinds);
         intendedKinds = Map.copyOf(intendedKinds);

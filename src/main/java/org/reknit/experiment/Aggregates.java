@@ -37,6 +37,7 @@ public final class Aggregates {
         long candidates = 0;
         long solved = 0;
         double wall = 0;
+        long clockStops = 0;
         for (TrialRecord r : point) {
             if (!r.shape().equals(first.shape()) || r.level() != first.level()) {
                 throw new IllegalArgumentException("records of different points: " + first.shape() + "@"
@@ -47,6 +48,7 @@ public final class Aggregates {
             intended.merge(r.intendedKind(), 1, Integer::sum);
             if (!o.ran()) continue;
             ran.add(o);
+            clockStops += o.clockStops();
             observed.merge(o.breakdown(), 1, Integer::sum);
             if (o.breakdown() == r.intendedKind()) asIntended++;
             if (o.goalSucceeded()) succeeded++;
@@ -65,7 +67,7 @@ public final class Aggregates {
                 mean(withDistance, o -> o.goalDistance()),
                 mean(repaired, TrialOutcome::planLength),
                 mean(repaired, TrialOutcome::supersededSteps),
-                median(repairTimes), p95(repairTimes), observed, intended, asIntended, wall / point.size());
+                median(repairTimes), p95(repairTimes), observed, intended, asIntended, wall / point.size(), clockStops);
     }
 
     static double share(long part, long whole) {

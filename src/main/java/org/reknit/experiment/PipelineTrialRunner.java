@@ -21,8 +21,12 @@ import org.reknit.symbolic.PrologStripsPlanner;
  * the candidate solve rate). The planner stays warm across the trials of one runner.
  */
 final class PipelineTrialRunner implements TrialRunner {
-    /** Bounds of the survey calls made after the repair is decided. */
-    static final PlannerBounds SURVEY_BOUNDS = new PlannerBounds(8, 2_000, 250);
+    /**
+     * Bounds of the survey calls made after the repair is decided: the state bound decides, the clock is only
+     * a safety net (2,000 states take about 0.2 s here), so that the survey's answers do not depend on the
+     * machine's load; calls it ends anyway are counted ({@link TrialOutcome#clockStops}).
+     */
+    static final PlannerBounds SURVEY_BOUNDS = new PlannerBounds(8, 2_000, 2_000);
 
     private final SurveyPlanner planner = new SurveyPlanner(new PrologStripsPlanner(), SURVEY_BOUNDS);
 
@@ -45,13 +49,14 @@ final class PipelineTrialRunner implements TrialRunner {
             });
             RunReport report = session.run();
             if (session.repairs().isEmpty()) {
-                return new TrialOutcome(TrialBreakdown.NONE, false, report.achieved(), 0, 0, null, 0, 0, 0, null);
+                return new TrialOutcome(TrialBreakdown.NONE, false, report.achieved(), 0, 0, null, 0, 0, 0,
+                        planner.clockStops(), null);
             }
             RepairAttempt first = session.repairs().get(0);
             TrialBreakdown kind = TrialBreakdown.fromLabel(first.breakdown().kind().label());
             return new TrialOutcome(kind, first.repaired(), report.achieved(), first.candidates(), first.candidatesSolved(),
                     first.used() == null ? null : first.used().distance(), first.plan().size(), first.superseded().size(),
-                    (first.micros() - planner.firstRepairSurveyMicros()) / 1000.0, null);
+                    (first.micros() - planner.firstRepairSurveyMicros()) / 1000.0, planner.clockStops(), null);
         } catch (RunSetupException e) {
             return TrialOutcome.failed(e.getMessage());
         }

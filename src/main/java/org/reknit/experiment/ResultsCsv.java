@@ -18,7 +18,7 @@ public final class ResultsCsv {
         StringBuilder out = new StringBuilder();
         row(out, "shape", "level", "trial", "seed", "intended_kind", "intended_task", "event", "tasks", "operators",
                 "observed_kind", "repaired", "goal_succeeded", "candidates", "candidates_solved", "goal_distance",
-                "plan_length", "superseded", "repair_ms", "wall_ms", "error");
+                "plan_length", "superseded", "repair_ms", "wall_ms", "clock_stops", "error");
         return out.toString();
     }
 
@@ -34,7 +34,7 @@ public final class ResultsCsv {
                     String.valueOf(o.candidates()), String.valueOf(o.candidatesSolved()),
                     o.goalDistance() == null ? "" : o.goalDistance().toString(), String.valueOf(o.planLength()),
                     String.valueOf(o.supersededSteps()), Numbers.fixed(o.repairMillis(), 3),
-                    Numbers.fixed(r.wallMillis(), 3), nullable(o.error()));
+                    Numbers.fixed(r.wallMillis(), 3), String.valueOf(o.clockStops()), nullable(o.error()));
         }
         return out.toString();
     }
@@ -46,7 +46,7 @@ public final class ResultsCsv {
                 "mean_distance", "mean_plan_length", "mean_superseded", "repair_ms_median", "repair_ms_p95",
                 "observed_precondition", "observed_applicability", "observed_postcondition", "observed_none",
                 "intended_precondition", "intended_applicability", "intended_postcondition", "as_intended",
-                "mean_wall_ms");
+                "mean_wall_ms", "clock_stops");
         for (Aggregate a : aggregates) {
             row(out, a.shape().toString(), SyntheticModelGenerator.levelText(a.level()), String.valueOf(a.trials()),
                     String.valueOf(a.errors()), String.valueOf(a.breakdowns()), String.valueOf(a.repaired()),
@@ -63,7 +63,7 @@ public final class ResultsCsv {
                     String.valueOf(a.intended(TrialBreakdown.PRECONDITION)),
                     String.valueOf(a.intended(TrialBreakdown.APPLICABILITY)),
                     String.valueOf(a.intended(TrialBreakdown.POSTCONDITION)),
-                    String.valueOf(a.asIntended()), Numbers.fixed(a.meanWallMillis(), 3));
+                    String.valueOf(a.asIntended()), Numbers.fixed(a.meanWallMillis(), 3), String.valueOf(a.clockStops()));
         }
         return out.toString();
     }

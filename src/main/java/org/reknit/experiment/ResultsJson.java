@@ -68,6 +68,7 @@ public final class ResultsJson {
         }
         n.put("asIntended", a.asIntended());
         number(n, "meanWallMillis", a.meanWallMillis());
+        n.put("clockStops", a.clockStops());
     }
 
     private static void trial(ObjectNode n, TrialRecord r) {
@@ -93,6 +94,7 @@ public final class ResultsJson {
         n.put("supersededSteps", o.supersededSteps());
         number(n, "repairMillis", o.repairMillis());
         number(n, "wallMillis", r.wallMillis());
+        n.put("clockStops", o.clockStops());
         n.put("error", o.error());
     }
 

@@ -10,8 +10,8 @@ public final class SummaryTable {
         StringBuilder out = new StringBuilder();
         out.append("| shape | p | trials | errors | breakdowns | repaired | candidates solved | mean candidates "
                 + "| mean distance | mean plan length | mean superseded | repair ms median | repair ms p95 "
-                + "| kinds pre/app/post/none | as intended | ms per trial |\n");
-        out.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+                + "| kinds pre/app/post/none | as intended | ms per trial | clock stops |\n");
+        out.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         for (Aggregate a : aggregates) {
             out.append("| ").append(a.shape())
                     .append(" | ").append(SyntheticModelGenerator.levelText(a.level()))
@@ -32,6 +32,7 @@ public final class SummaryTable {
                     .append(a.observed(TrialBreakdown.NONE))
                     .append(" | ").append(a.asIntended())
                     .append(" | ").append(dash(Numbers.fixed(a.meanWallMillis(), 1)))
+                    .append(" | ").append(a.clockStops())
                     .append(" |\n");
         }
         return out.toString();

@@ -28,6 +28,7 @@ final class SurveyPlanner implements Planner {
     private long surveyMicros;
     private int repairs;
     private long firstRepairSurveyMicros = -1;
+    private int clockStops;
 
     SurveyPlanner(Planner planner, PlannerBounds surveyBounds) {
         this.planner = planner;
@@ -44,6 +45,7 @@ final class SurveyPlanner implements Planner {
             result = planner.plan(problem, used);
             // A time-bounded answer depends on the moment; keep only answers that do not.
             if (result.status() != PlanResult.Status.LIMIT_TIME) answers.put(key, result);
+            else clockStops++;
         }
         long micros = (System.nanoTime() - start) / 1000;
         if (surveying) surveyMicros += micros;
@@ -66,6 +68,12 @@ final class SurveyPlanner implements Planner {
         surveyMicros = 0;
         repairs = 0;
         firstRepairSurveyMicros = -1;
+        clockStops = 0;
+    }
+
+    /** Calls of this trial that the clock ended (repairs' and survey's alike). */
+    int clockStops() {
+        return clockStops;
     }
 
     /** Time the first repair of the trial spent on the survey, after its repair was decided. */

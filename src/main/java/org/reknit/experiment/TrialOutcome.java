@@ -11,18 +11,21 @@ package org.reknit.experiment;
  *   <li>{@code goalDistance}: the tree distance of the candidate used, null if none was;</li>
  *   <li>{@code planLength}, {@code supersededSteps}: of the spliced plan (0 when unrepaired);</li>
  *   <li>{@code repairMillis}: time spent in repair (candidate collection and planning);</li>
+ *   <li>{@code clockStops}: planner calls of the trial (the repairs' and the survey's) that the clock
+ *       ended rather than a plan, a proof or the state or length bound; such an answer can differ on a
+ *       faster or less busy machine, so a point's results are reproducible only when it is 0;</li>
  *   <li>{@code error}: why the trial could not run, or null.</li>
  * </ul>
  */
 public record TrialOutcome(TrialBreakdown breakdown, boolean repaired, boolean goalSucceeded, int candidates,
                            int candidatesSolved, Integer goalDistance, int planLength, int supersededSteps,
-                           double repairMillis, String error) {
+                           double repairMillis, int clockStops, String error) {
     public TrialOutcome {
         if (breakdown == null) throw new IllegalArgumentException("breakdown kind is required (NONE if none)");
     }
 
     public static TrialOutcome failed(String error) {
-        return new TrialOutcome(TrialBreakdown.NONE, false, false, 0, 0, null, 0, 0, 0, error);
+        return new TrialOutcome(TrialBreakdown.NONE, false, false, 0, 0, null, 0, 0, 0, 0, error);
     }
 
     public boolean ran() {

@@ -18,11 +18,11 @@ class AggregatesTest {
 
     private static TrialOutcome repaired(TrialBreakdown kind, int candidates, int solved, int distance, int plan,
                                          int superseded, double ms) {
-        return new TrialOutcome(kind, true, true, candidates, solved, distance, plan, superseded, ms, null);
+        return new TrialOutcome(kind, true, true, candidates, solved, distance, plan, superseded, ms, 1, null);
     }
 
     private static TrialOutcome unrepaired(TrialBreakdown kind, int candidates, double ms) {
-        return new TrialOutcome(kind, false, false, candidates, 0, null, 0, 0, ms, null);
+        return new TrialOutcome(kind, false, false, candidates, 0, null, 0, 0, ms, 2, null);
     }
 
     /** Six trials: three repaired, one unrepaired, one that did not break, one error. */
@@ -33,7 +33,7 @@ class AggregatesTest {
         r.add(record(2, TrialBreakdown.POSTCONDITION, repaired(TrialBreakdown.PRECONDITION, 2, 2, 3, 3, 2, 20), 300));
         r.add(record(3, TrialBreakdown.PRECONDITION, unrepaired(TrialBreakdown.PRECONDITION, 8, 40), 400));
         r.add(record(4, TrialBreakdown.APPLICABILITY,
-                new TrialOutcome(TrialBreakdown.NONE, false, true, 0, 0, null, 0, 0, 0, null), 500));
+                new TrialOutcome(TrialBreakdown.NONE, false, true, 0, 0, null, 0, 0, 0, 0, null), 500));
         r.add(record(5, TrialBreakdown.PRECONDITION, TrialOutcome.failed("engine crashed"), 600));
         return r;
     }
@@ -66,6 +66,7 @@ class AggregatesTest {
         assertEquals(1, a.intended(TrialBreakdown.POSTCONDITION));
         assertEquals(3, a.asIntended());
         assertEquals(350.0, a.meanWallMillis(), 1e-12);
+        assertEquals(5, a.clockStops(), "1 per repaired trial, 2 for the unrepaired one, none for the others");
     }
 
     @Test
@@ -91,7 +92,7 @@ class AggregatesTest {
     @Test
     void aPointWithoutBreakdownsHasNoShares() {
         Aggregate a = Aggregates.of(List.of(record(0, TrialBreakdown.PRECONDITION,
-                new TrialOutcome(TrialBreakdown.NONE, false, true, 0, 0, null, 0, 0, 0, null), 5)));
+                new TrialOutcome(TrialBreakdown.NONE, false, true, 0, 0, null, 0, 0, 0, 0, null), 5)));
         assertTrue(Double.isNaN(a.repairShare()));
         assertTrue(Double.isNaN(a.candidateSolveShare()));
         assertTrue(Double.isNaN(a.repairMillisMedian()));

@@ -41,7 +41,7 @@ final class FakeTrialRunner implements TrialRunner {
         boolean repaired = repairs(trial);
         int solved = (int) Math.round(4 * trial.level());
         return new TrialOutcome(trial.intendedKind(), repaired, repaired, 4, solved, repaired ? 1 : null,
-                repaired ? 2 : 0, 0, trial.trialIndex(), null);
+                repaired ? 2 : 0, 0, trial.trialIndex(), 0, null);
     }
 
     @Override

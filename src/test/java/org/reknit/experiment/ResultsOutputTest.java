@@ -27,7 +27,7 @@ class ResultsOutputTest {
                     boolean repaired = t < level * 4;
                     records.add(new TrialRecord(Shape.parse(s), level, t, t, TrialBreakdown.PRECONDITION, "T1",
                             "before T1", 10, 5, new TrialOutcome(TrialBreakdown.PRECONDITION, repaired, repaired,
-                            2, repaired ? 1 : 0, repaired ? 1 : null, repaired ? 1 : 0, 0, 1.5, null), 2));
+                            2, repaired ? 1 : 0, repaired ? 1 : null, repaired ? 1 : 0, 0, 1.5, 0, null), 2));
                 }
             }
         }
