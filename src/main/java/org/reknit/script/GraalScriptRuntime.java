@@ -145,11 +145,15 @@ public final class GraalScriptRuntime implements ScriptRuntime {
             }
             FunctionKey key = new FunctionKey(r.mode(), params, r.source());
             if (functions.containsKey(key) || pending.containsKey(key)) continue;
-            // In the batch, a body that closes its wrapper early would run code at once. Closing a function
-            // body takes a '}' of the user's own (every wrapper '}' is preceded by its own '{'), so only
-            // bodies with one must first parse on their own; a syntax error is left for compile() to report.
-            if (key.source().indexOf('}') >= 0 && !CheckedBodies.passed(checkedKey(key))
-                    && bodyError(key.source(), key.mode(), key.parameters()).isPresent()) {
+            // In the batch, a body that closes its wrapper early would run code at once. Only a template
+            // literal or a block comment can span the line ends of the wrapper and so turn one body's text
+            // into code next to another's: bodies with either are compiled one by one, by compile(). In
+            // the rest every wrapper token stays code, and closing a wrapper takes a '}' of the user's own:
+            // such a body must parse on its own first. A syntax error is left for compile() to report.
+            String source = key.source();
+            if (source.indexOf('`') >= 0 || source.contains("/*")) continue;
+            if (source.indexOf('}') >= 0 && !CheckedBodies.passed(checkedKey(key))
+                    && bodyError(source, key.mode(), key.parameters()).isPresent()) {
                 continue;
             }
             pending.put(key, r.origin());

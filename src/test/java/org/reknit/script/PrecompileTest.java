@@ -77,11 +77,25 @@ class PrecompileTest {
     }
 
     @Test
-    void bodiesThatJoinAcrossTheBatchAreNotTaken() {
-        // a template literal opened in one body and closed in the next would swallow the wrapper between them
-        js.precompile(List.of(expr("1 + `", "open"), expr("`", "close"), expr("world.a", "good")));
-        assertEquals(0, js.compilations(), "a batch whose functions do not come out one per script is dropped");
+    void aTemplateOpenedInOneBodyCannotTurnAnothersTextIntoCodeThatRuns() {
+        // B alone is a template literal: it parses. Between A's and C's backticks, B's template text would be
+        // code in the batch, at the top level of the array, run when the batch is evaluated.
+        String a = "0 + `";
+        String b = "`)}), ran = true, (function(){ (0 + `";
+        String c = "`";
+        js.precompile(List.of(expr(a, "a"), expr(b, "b"), expr(c, "c")));
+        assertEquals(Truth.FALSE, js.condition(js.compile("ran", ScriptMode.EXPRESSION, List.of(), "check")));
+        assertEquals(Truth.FALSE, condition("ran === true", "check again"));
+    }
+
+    @Test
+    void bodiesWithTemplatesOrBlockCommentsAreCompiledAlone() {
+        js.precompile(List.of(expr("1 + `", "open"), expr("`", "close"), expr("world.a /* a */", "commented"),
+                expr("`${world.a}` == 'true'", "template"), expr("world.a", "good")));
+        assertEquals(1, js.compilations(), "only the plain body went into the batch");
         assertThrows(ScriptFailure.class, () -> condition("1 + `", "open"));
+        assertEquals(Truth.TRUE, condition("world.a /* a */", "commented"));
+        assertEquals(Truth.TRUE, condition("`${world.a}` == 'true'", "template"));
         assertEquals(Truth.TRUE, condition("world.a", "good"));
     }
 }

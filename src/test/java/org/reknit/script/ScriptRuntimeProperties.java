@@ -29,6 +29,39 @@ class ScriptRuntimeProperties {
     }
 
     @Provide
+    Arbitrary<List<String>> batches() {
+        return sources().list().ofMinSize(2).ofMaxSize(6);
+    }
+
+    /** Bodies next to each other in one batch may join through comments, strings and templates: still nothing runs. */
+    @Property(tries = 200)
+    void precompilingABatchRunsNothingAndChangesNoAnswer(@ForAll("batches") List<String> sources) {
+        try (GraalScriptRuntime batch = new GraalScriptRuntime(ScriptPolicy.sandboxed())) {
+            batch.runGlobal("var ran = false;", "reset");
+            List<ScriptRequest> requests = new java.util.ArrayList<>();
+            for (String source : sources) {
+                for (ScriptMode mode : ScriptMode.values()) requests.add(new ScriptRequest(source, mode, List.of("$this"), "fuzz"));
+            }
+            batch.precompile(requests);
+            assertEquals(Boolean.FALSE, batch.toJava(batch.evalGlobal("ran", "check")), "precompiling ran: " + sources);
+            for (ScriptRequest r : requests) {
+                String alone = outcome(JS, r);
+                assertEquals(alone, outcome(batch, r), "after precompile, for " + r.mode() + " " + r.source());
+            }
+            assertEquals(Boolean.FALSE, batch.toJava(batch.evalGlobal("ran", "check")), "compiling ran: " + sources);
+        }
+    }
+
+    private static String outcome(GraalScriptRuntime js, ScriptRequest r) {
+        try {
+            js.compile(r.source(), r.mode(), r.parameters(), r.origin());
+            return "compiled";
+        } catch (ScriptFailure f) {
+            return f.reason() + ": " + f.getMessage();
+        }
+    }
+
+    @Provide
     Arbitrary<String> sources() {
         return Arbitraries.of(TOKENS).list().ofMaxSize(12).map(tokens -> String.join("", tokens));
     }
