@@ -17,6 +17,7 @@ import picocli.CommandLine.Spec;
                 ValidateCommand.class,
                 RunCommand.class,
                 ExperimentCommand.class,
+                PlotCommand.class,
         })
 public final class Main implements Callable<Integer> {
     @Spec

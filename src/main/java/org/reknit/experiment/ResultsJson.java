@@ -41,6 +41,92 @@ public final class ResultsJson {
         }
     }
 
+    /**
+     * The aggregates of a document {@link #write} made (the figures and table can be drawn again from them).
+     * Files from before the clock-stop count read it as 0.
+     *
+     * @throws IllegalArgumentException naming what is missing or wrong, when the text is not such a document
+     */
+    public static java.util.List<Aggregate> aggregates(String json) {
+        com.fasterxml.jackson.databind.JsonNode root;
+        try {
+            root = MAPPER.readTree(json);
+        } catch (JsonProcessingException e) {
+            throw new IllegalArgumentException("not JSON: " + e.getOriginalMessage()
+                    + (e.getLocation() == null ? "" : " (line " + e.getLocation().getLineNr() + ")"));
+        }
+        com.fasterxml.jackson.databind.JsonNode list = root == null ? null : root.get("aggregates");
+        if (list == null || !list.isArray()) throw new IllegalArgumentException("no \"aggregates\" array: not the results.json of reknit experiment");
+        java.util.List<Aggregate> out = new java.util.ArrayList<>();
+        for (int i = 0; i < list.size(); i++) {
+            try {
+                out.add(aggregate(list.get(i)));
+            } catch (IllegalArgumentException e) {
+                throw new IllegalArgumentException("aggregate " + (i + 1) + ": " + e.getMessage());
+            }
+        }
+        return out;
+    }
+
+    private static Aggregate aggregate(com.fasterxml.jackson.databind.JsonNode n) {
+        com.fasterxml.jackson.databind.JsonNode shape = n.get("shape");
+        if (shape == null || !shape.isTextual()) throw new IllegalArgumentException("no \"shape\"");
+        Shape parsed = Shape.parse(shape.asText());
+        double level = real(n, "level");
+        int trials = (int) integer(n, "trials");
+        int errors = (int) integer(n, "errors");
+        int breakdowns = (int) integer(n, "breakdowns");
+        int repaired = (int) integer(n, "repaired");
+        double repairShare = real(n, "repairShare");
+        int goalSucceeded = (int) integer(n, "goalSucceeded");
+        double goalSuccessShare = real(n, "goalSuccessShare");
+        long candidates = integer(n, "candidates");
+        long solved = integer(n, "candidatesSolved");
+        double solveShare = real(n, "candidateSolveShare");
+        double meanCandidates = real(n, "meanCandidates");
+        double meanDistance = real(n, "meanDistance");
+        double meanPlanLength = real(n, "meanPlanLength");
+        double meanSuperseded = real(n, "meanSuperseded");
+        double median = real(n, "repairMillisMedian");
+        double p95 = real(n, "repairMillisP95");
+        java.util.Map<TrialBreakdown, Integer> observed = new java.util.EnumMap<>(TrialBreakdown.class);
+        java.util.Map<TrialBreakdown, Integer> intended = new java.util.EnumMap<>(TrialBreakdown.class);
+        com.fasterxml.jackson.databind.JsonNode observedKinds = object(n, "observedKinds");
+        com.fasterxml.jackson.databind.JsonNode intendedKinds = object(n, "intendedKinds");
+        for (TrialBreakdown k : TrialBreakdown.values()) {
+            observed.put(k, (int) integer(observedKinds, k.label()));
+            if (k != TrialBreakdown.NONE) intended.put(k, (int) integer(intendedKinds, k.label()));
+        }
+        int asIntended = (int) integer(n, "asIntended");
+        double wall = real(n, "meanWallMillis");
+        long clockStops = n.has("clockStops") ? integer(n, "clockStops") : 0;
+        return new Aggregate(parsed, level, trials, errors, breakdowns, repaired, repairShare, goalSucceeded,
+                goalSuccessShare, candidates, solved, solveShare, meanCandidates, meanDistance, meanPlanLength,
+                meanSuperseded, median, p95, observed, intended, asIntended, wall, clockStops);
+    }
+
+    private static com.fasterxml.jackson.databind.JsonNode object(com.fasterxml.jackson.databind.JsonNode n, String key) {
+        com.fasterxml.jackson.databind.JsonNode v = n.get(key);
+        if (v == null || !v.isObject()) throw new IllegalArgumentException("no \"" + key + "\" object");
+        return v;
+    }
+
+    /** A number written by {@link #number}: null stands for NaN. */
+    private static double real(com.fasterxml.jackson.databind.JsonNode n, String key) {
+        com.fasterxml.jackson.databind.JsonNode v = n.get(key);
+        if (v == null) throw new IllegalArgumentException("no \"" + key + "\"");
+        if (v.isNull()) return Double.NaN;
+        if (!v.isNumber()) throw new IllegalArgumentException("\"" + key + "\" is not a number: " + v);
+        return v.asDouble();
+    }
+
+    private static long integer(com.fasterxml.jackson.databind.JsonNode n, String key) {
+        com.fasterxml.jackson.databind.JsonNode v = n.get(key);
+        if (v == null) throw new IllegalArgumentException("no \"" + key + "\"");
+        if (!v.canConvertToLong()) throw new IllegalArgumentException("\"" + key + "\" is not an integer: " + v);
+        return v.asLong();
+    }
+
     private static void aggregate(ObjectNode n, Aggregate a) {
         n.put("shape", a.shape().toString());
         n.put("level", a.level());
