@@ -158,11 +158,18 @@ public final class GraalScriptRuntime implements ScriptRuntime {
             }
             pending.put(key, r.origin());
         }
-        if (pending.isEmpty()) return;
+        if (!pending.isEmpty()) evaluateBatch(new ArrayList<>(pending.entrySet()));
+    }
+
+    /**
+     * One source for all these functions. When it does not parse (some script has a syntax error), each half
+     * is tried on its own, so one bad script costs a few more parses, not the batch; it is left for compile().
+     */
+    private void evaluateBatch(List<Map.Entry<FunctionKey, String>> batch) {
         StringBuilder text = new StringBuilder("[\n");
         java.util.TreeMap<Integer, String> starts = new java.util.TreeMap<>();
         int line = 2;
-        for (Map.Entry<FunctionKey, String> e : pending.entrySet()) {
+        for (Map.Entry<FunctionKey, String> e : batch) {
             String wrapper = wrap(e.getKey().source(), e.getKey().mode(), e.getKey().parameters());
             starts.put(line, e.getValue());
             text.append(wrapper).append(",\n");
@@ -170,19 +177,25 @@ public final class GraalScriptRuntime implements ScriptRuntime {
         }
         text.append("]");
         String name = "reknit-precompiled-" + (++batches);
-        Value array;
+        Value array = null;
         try {
             array = context.eval(Source.newBuilder("js", text.toString(), name).buildLiteral());
         } catch (PolyglotException e) {
-            return; // some wrapper does not parse after all: compile() will say which, one by one
+            if (!e.isSyntaxError()) return;
         }
-        if (!array.hasArrayElements() || array.getArraySize() != pending.size()) return; // bodies ran together
+        // A batch that does not come out as one function per script (bodies ran together) is split too.
+        if (array == null || !array.hasArrayElements() || array.getArraySize() != batch.size()) {
+            if (batch.size() > 1) {
+                evaluateBatch(batch.subList(0, batch.size() / 2));
+                evaluateBatch(batch.subList(batch.size() / 2, batch.size()));
+            }
+            return;
+        }
         batchOrigins.put(name, starts);
-        int i = 0;
-        for (FunctionKey key : pending.keySet()) {
-            Value function = array.getArrayElement(i++);
+        for (int i = 0; i < batch.size(); i++) {
+            Value function = array.getArrayElement(i);
             if (!function.canExecute()) continue;
-            functions.put(key, function);
+            functions.put(batch.get(i).getKey(), function);
             compilations++;
         }
     }

@@ -59,8 +59,11 @@ class PrecompileTest {
 
     @Test
     void aScriptWithASyntaxErrorIsLeftForCompileToReport() {
-        js.precompile(List.of(expr("world.a", "good"), expr("a b", "bad")));
+        js.precompile(List.of(expr("world.a", "good"), expr("a b", "bad"), expr("world.b", "good too"),
+                expr("!world.b", "good three")));
+        assertEquals(3, js.compilations(), "the others still come from the batch");
         assertEquals(Truth.TRUE, condition("world.a", "good"));
+        assertEquals(3, js.compilations(), "found, not compiled again");
         ScriptFailure g = assertThrows(ScriptFailure.class, () -> condition("a b", "bad"));
         assertEquals(ScriptFailure.Reason.SYNTAX, g.reason());
         assertTrue(g.getMessage().startsWith("line 1: Expected"), g.getMessage());
