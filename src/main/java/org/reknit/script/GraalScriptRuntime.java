@@ -136,12 +136,17 @@ public final class GraalScriptRuntime implements ScriptRuntime {
     public void precompile(List<ScriptRequest> requests) {
         requireOpen();
         Map<FunctionKey, String> pending = new java.util.LinkedHashMap<>();
+        // callers pass the same few parameter lists thousands of times: check each list once
+        Map<List<String>, List<String>> checked = new java.util.IdentityHashMap<>();
         for (ScriptRequest r : requests) {
-            List<String> params;
-            try {
-                params = checkedParameters(r.parameters());
-            } catch (IllegalArgumentException e) {
-                continue;
+            List<String> params = checked.get(r.parameters());
+            if (params == null) {
+                try {
+                    params = checkedParameters(r.parameters());
+                } catch (IllegalArgumentException e) {
+                    continue;
+                }
+                checked.put(r.parameters(), params);
             }
             FunctionKey key = new FunctionKey(r.mode(), params, r.source());
             if (functions.containsKey(key) || pending.containsKey(key)) continue;

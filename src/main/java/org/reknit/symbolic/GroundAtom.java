@@ -15,19 +15,7 @@ public record GroundAtom(String predicate, List<String> args) implements Compara
     }
 
     public String indicator() {
-        return args.isEmpty() ? Indicators.nullary(predicate) : predicate + "/" + args.size();
-    }
-
-    /** Nullary indicators, asked for millions of times in worlds of propositional facts, made once each. */
-    private static final class Indicators {
-        private static final java.util.concurrent.ConcurrentHashMap<String, String> NULLARY = new java.util.concurrent.ConcurrentHashMap<>();
-
-        static String nullary(String predicate) {
-            String indicator = NULLARY.get(predicate);
-            if (indicator != null) return indicator;
-            if (NULLARY.size() > 100_000) return predicate + "/0";
-            return NULLARY.computeIfAbsent(predicate, p -> p + "/0");
-        }
+        return predicate + "/" + args.size();
     }
 
     @Override

@@ -106,10 +106,7 @@ final class GroundTask {
         List<Candidate> candidates = new ArrayList<>();
         for (OperatorSchema op : relevant.operators()) {
             for (Candidate c : groundings.of(op, problem, vocabulary)) candidates.add(c.keeping(keep));
-            if (candidates.size() > MAX_GROUND_ACTIONS) {
-                throw new IllegalArgumentException("more than " + MAX_GROUND_ACTIONS
-                        + " ground actions; too many objects for the operators' parameters");
-            }
+            if (candidates.size() > MAX_GROUND_ACTIONS) throw tooManyGroundActions();
         }
 
         Set<GroundAtom> start = new TreeSet<>();
@@ -351,6 +348,11 @@ final class GroundTask {
         }
     }
 
+    private static IllegalArgumentException tooManyGroundActions() {
+        return new IllegalArgumentException("more than " + MAX_GROUND_ACTIONS
+                + " ground actions; too many objects for the operators' parameters");
+    }
+
     private static void ground(OperatorSchema op, PlanningProblem problem, Vocabulary vocabulary, Set<String> keep,
                                List<Candidate> out) {
         List<Parameter> params = op.parameters();
@@ -368,10 +370,7 @@ final class GroundTask {
                 args.add(value);
             }
             out.add(candidate(op, args, binding, vocabulary, keep));
-            if (out.size() > MAX_GROUND_ACTIONS) {
-                throw new IllegalArgumentException("more than " + MAX_GROUND_ACTIONS
-                        + " ground actions; too many objects for the operators' parameters");
-            }
+            if (out.size() > MAX_GROUND_ACTIONS) throw tooManyGroundActions();
             int k = params.size() - 1;
             while (k >= 0 && ++index[k] == domains.get(k).size()) {
                 index[k] = 0;

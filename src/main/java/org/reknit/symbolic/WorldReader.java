@@ -29,6 +29,8 @@ public final class WorldReader {
     private final World world;
     private final ScriptRuntime runtime;
     private final Map<String, CompiledScript> compiled = new LinkedHashMap<>();
+    /** Each fluent's compiled probe, once it compiled (a reader reads the same world at every breakdown). */
+    private final Map<World.Fluent, CompiledScript> probes = new java.util.IdentityHashMap<>();
 
     public WorldReader(World world, ScriptRuntime runtime) {
         this.world = world;
@@ -60,7 +62,7 @@ public final class WorldReader {
                 byType.computeIfAbsent(g.type(), k -> new ArrayList<>()).add(key);
             }
         }
-        if (compiled.isEmpty()) runtime.precompile(world.fluents().stream().map(WorldReader::probeRequest).toList());
+        if (probes.isEmpty()) runtime.precompile(world.fluents().stream().map(WorldReader::probeRequest).toList());
         List<GroundAtom> atoms = new ArrayList<>();
         for (World.Fluent f : world.fluents()) probe(f, byType, values, atoms, problems);
         SymbolicState state = SymbolicState.of(atoms);
@@ -98,26 +100,24 @@ public final class WorldReader {
     private void probe(World.Fluent f, Map<String, List<String>> byType, Map<String, Object> values,
                        List<GroundAtom> atoms, List<String> problems) {
         Atom pattern = f.pattern();
-        List<String> variables = new ArrayList<>();
         List<List<String>> domains = new ArrayList<>();
         for (Term t : pattern.args()) {
-            if (t instanceof Term.Variable v) {
-                variables.add(v.name());
-                domains.add(byType.getOrDefault(v.type(), List.of()));
-            }
+            if (t instanceof Term.Variable v) domains.add(byType.getOrDefault(v.type(), List.of()));
         }
-        CompiledScript script;
-        try {
+        CompiledScript script = probes.get(f);
+        if (script == null) {
             ScriptRequest r = probeRequest(f);
-            script = compiled.computeIfAbsent("probe:" + variables + ":" + f.probe(),
-                    k -> runtime.compile(r.source(), r.mode(), r.parameters(), r.origin()));
-        } catch (ScriptFailure e) {
-            problems.add(e.describe());
-            return;
+            try {
+                script = runtime.compile(r.source(), r.mode(), r.parameters(), r.origin());
+            } catch (ScriptFailure e) {
+                problems.add(e.describe());
+                return;
+            }
+            probes.put(f, script);
         }
         int[] index = new int[domains.size()];
         for (List<String> d : domains) if (d.isEmpty()) return;
-        Object[] args = new Object[variables.size()];
+        Object[] args = new Object[domains.size()];
         while (true) {
             for (int i = 0; i < index.length; i++) args[i] = values.get(domains.get(i).get(index[i]));
             try {
