@@ -49,7 +49,7 @@ public final class GraalScriptRuntime implements ScriptRuntime {
         FailureTranslator failures = new FailureTranslator(helpers, millis, compiler::userFrame);
         compiler.failures(failures);
         Watchdog watchdog = millis > 0 || policy.budget().bounded()
-                ? new Watchdog(context, policy.timeout(), policy.budget(), "reknit-script-watchdog") : null;
+                ? new Watchdog(context, policy.timeout(), policy.budget()) : null;
         this.executor = new TimedExecutor(context, failures, watchdog);
         this.values = new ValueBridge(context, helpers, executor);
     }

@@ -103,6 +103,10 @@ final class JsHelpers {
             })()
             """;
 
+    /** One Source each for the JVM: the shared engine parses them once, every new context reuses the parse. */
+    private static final Source HELPERS = Source.newBuilder("js", SOURCE, "reknit-helpers.js").internal(true).buildLiteral();
+    private static final Source UNDEFINED = Source.newBuilder("js", "undefined", "reknit-undefined.js").internal(true).buildLiteral();
+
     final Value typeOf;
     final Value same;
     final Value isUndefined;
@@ -114,7 +118,7 @@ final class JsHelpers {
     final Value undefined;
 
     JsHelpers(Context context) {
-        Value helpers = context.eval(Source.newBuilder("js", SOURCE, "reknit-helpers.js").internal(true).buildLiteral());
+        Value helpers = context.eval(HELPERS);
         typeOf = helpers.getMember("typeOf");
         same = helpers.getMember("same");
         isUndefined = helpers.getMember("isUndefined");
@@ -123,6 +127,6 @@ final class JsHelpers {
         display = helpers.getMember("display");
         newObject = helpers.getMember("newObject");
         functionOf = helpers.getMember("functionOf");
-        undefined = context.eval(Source.newBuilder("js", "undefined", "reknit-undefined.js").internal(true).buildLiteral());
+        undefined = context.eval(UNDEFINED);
     }
 }

@@ -41,10 +41,13 @@ final class SandboxPrelude {
             })(globalThis);
             """.formatted(REFUSAL_MARK);
 
+    /** One Source for the JVM: the shared engine parses it once and every new context reuses that parse. */
+    private static final Source PRELUDE = Source.newBuilder("js", SOURCE, "reknit-sandbox.js").internal(true).buildLiteral();
+
     private SandboxPrelude() {
     }
 
     static void install(Context context) {
-        context.eval(Source.newBuilder("js", SOURCE, "reknit-sandbox.js").internal(true).buildLiteral());
+        context.eval(PRELUDE);
     }
 }

@@ -9,14 +9,14 @@ import org.graalvm.polyglot.PolyglotException;
 /**
  * Stops a script that runs past its budget. The calling thread only publishes a ticket per call (a
  * release store) and takes it back with one compare-and-set: no clock read, no hand-off, no allocation.
- * One daemon thread polls the ticket every few milliseconds with its own clock; a ticket it has seen
- * running for a whole budget is claimed and its context interrupted. So a call is stopped after between
- * one budget and one budget plus a tick. The compare-and-set makes the race "call ends while the
- * watchdog fires" harmless: whoever wins decides, and the caller waits for an interrupt in flight
+ * The JVM's one {@link WatchdogThread} ticks every open watchdog every few milliseconds with its own clock;
+ * a ticket seen running for a whole budget is claimed and its context interrupted. So a call is stopped
+ * after between one budget and one budget plus a tick. The compare-and-set makes the race "call ends while
+ * the watchdog fires" harmless: whoever wins decides, and the caller waits for an interrupt in flight
  * before it starts the next call, so an interrupt never lands on a later call.
  * <p>
- * The same thread keeps the run's budget ({@link RunBudget}): the time scripts ran is summed from its
- * ticks (each tick that finds a call running adds the time since the previous tick: a sample, whose
+ * The same ticks keep the run's budget ({@link RunBudget}): the time scripts ran is summed from them
+ * (each tick that finds a call running adds the time since the previous tick: a sample, whose
  * expected value is the true total, so the calls themselves still read no clock), and the wall clock is
  * compared with the run's deadline. When either is spent, the running call is stopped and {@link #spent()}
  * says which, for good.
@@ -37,10 +37,13 @@ final class Watchdog implements AutoCloseable {
     private volatile RunBudget.Kind spent;
     private volatile long scriptNanos;
     private long nextTicket = 1;
-    private final Thread thread;
+    /** The ticker's own state: only the watchdog thread reads and writes these. */
+    private long seen = IDLE;
+    private long seenSince;
+    private long lastTick;
 
     /** @param perCall zero or negative: calls are not bounded one by one (only the run's budget, if any) */
-    Watchdog(Context context, Duration perCall, RunBudget run, String name) {
+    Watchdog(Context context, Duration perCall, RunBudget run) {
         this.context = context;
         long perCallNanos = perCall == null ? 0 : perCall.toNanos();
         this.budgetNanos = perCallNanos > 0 ? perCallNanos : Long.MAX_VALUE;
@@ -48,9 +51,13 @@ final class Watchdog implements AutoCloseable {
         this.wallLimitNanos = Math.max(0, run.wall().toNanos());
         long shortest = Math.min(budgetNanos, Math.min(positive(scriptLimitNanos), positive(wallLimitNanos)));
         this.tickMillis = Math.max(1, Math.min(10, shortest / 50_000_000L));
-        this.thread = new Thread(this::watch, name);
-        thread.setDaemon(true);
-        thread.start();
+        this.lastTick = System.nanoTime();
+        WatchdogThread.open(this);
+    }
+
+    /** How often this watchdog wants to be ticked. */
+    long tickMillis() {
+        return tickMillis;
     }
 
     private static long positive(long nanos) {
@@ -96,41 +103,34 @@ final class Watchdog implements AutoCloseable {
         return false;
     }
 
-    private void watch() {
-        long seen = IDLE;
-        long seenSince = 0;
-        long lastTick = System.nanoTime();
-        while (!closed) {
-            try {
-                Thread.sleep(tickMillis);
-            } catch (InterruptedException e) {
-                return;
+    /** One tick, from the watchdog thread. */
+    void tick(long now) {
+        if (closed) return;
+        long ticket = running.getAcquire();
+        if (ticket > 0) {
+            scriptNanos += now - lastTick;
+        }
+        lastTick = now;
+        if (spent == null) {
+            if (scriptLimitNanos > 0 && scriptNanos >= scriptLimitNanos) {
+                spent = RunBudget.Kind.SCRIPT_TIME;
+            } else if (deadline != 0 && now - deadline >= 0) {
+                spent = RunBudget.Kind.WALL_TIME;
             }
-            long ticket = running.getAcquire();
-            long now = System.nanoTime();
-            if (ticket > 0) {
-                scriptNanos += now - lastTick;
-            }
-            lastTick = now;
-            if (spent == null) {
-                if (scriptLimitNanos > 0 && scriptNanos >= scriptLimitNanos) {
-                    spent = RunBudget.Kind.SCRIPT_TIME;
-                } else if (deadline != 0 && now - deadline >= 0) {
-                    spent = RunBudget.Kind.WALL_TIME;
-                }
-            }
-            if (ticket <= 0) {
-                seen = IDLE;
-            } else if (ticket != seen) {
-                seen = ticket;
-                seenSince = now;
-            }
-            boolean overdue = ticket > 0 && (spent != null || now - seenSince >= budgetNanos);
-            if (overdue && running.compareAndSet(ticket, INTERRUPTING)) {
+        }
+        if (ticket <= 0) {
+            seen = IDLE;
+        } else if (ticket != seen) {
+            seen = ticket;
+            seenSince = now;
+        }
+        boolean overdue = ticket > 0 && (spent != null || now - seenSince >= budgetNanos);
+        if (overdue && running.compareAndSet(ticket, INTERRUPTING)) {
+            seen = IDLE;
+            WatchdogThread.interruptLater(() -> {
                 interruptUntilStopped();
                 running.set(IDLE);
-                seen = IDLE;
-            }
+            });
         }
     }
 
@@ -150,7 +150,7 @@ final class Watchdog implements AutoCloseable {
     @Override
     public void close() {
         closed = true;
-        thread.interrupt();
+        WatchdogThread.close(this);
         running.set(IDLE);
     }
 }
