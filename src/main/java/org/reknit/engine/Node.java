@@ -310,12 +310,20 @@ public final class Node {
     public boolean isStarted() {
         if (startedHere()) return true;
         if (decomposition == null) return false;
-        java.util.ArrayDeque<Node> todo = new java.util.ArrayDeque<>(decomposition.children());
+        // A stack of iterators, not of nodes: copying each child list would cost the width of a recipe at
+        // every call, while the first child of a started recipe usually answers at once.
+        java.util.ArrayDeque<java.util.Iterator<Node>> todo = new java.util.ArrayDeque<>();
+        todo.push(decomposition.children().iterator());
         while (!todo.isEmpty()) {
-            Node c = todo.pop();
+            java.util.Iterator<Node> siblings = todo.peek();
+            if (!siblings.hasNext()) {
+                todo.pop();
+                continue;
+            }
+            Node c = siblings.next();
             if (c.superseded || c.retried) continue;
             if (c.startedHere()) return true;
-            todo.addAll(c.children());
+            if (c.decomposition != null && !c.decomposition.children().isEmpty()) todo.push(c.decomposition.children().iterator());
         }
         return false;
     }
@@ -338,6 +346,7 @@ public final class Node {
      * through. The ancestors not known to be released are checked from the top down, without recursion.
      */
     public boolean isBlocked() {
+        if (knownReleased()) return false;
         List<Node> unknown = new ArrayList<>();
         for (Node a = this; a != null && !a.knownReleased(); a = a.parent) unknown.add(a);
         for (int i = unknown.size() - 1; i >= 0; i--) {
