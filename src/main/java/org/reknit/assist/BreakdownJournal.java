@@ -51,7 +51,7 @@ public final class BreakdownJournal implements EventListener, AutoCloseable {
         Map<String, String> slots = new LinkedHashMap<>();
         List<String> state = List.of();
         Map<String, List<String>> objects = Map.of();
-        final List<JournalEntry.Candidate> candidates = new ArrayList<>();
+        final List<JournalEntry.AskedGoal> candidates = new ArrayList<>();
     }
 
     /** Appends to {@code file} (made if missing). */
@@ -69,7 +69,7 @@ public final class BreakdownJournal implements EventListener, AutoCloseable {
             flush(false, List.of(), null, "the run went on without a repair decision");
             pending = started(b);
         } else if (pending != null && event instanceof RepairEvents.PlannerCalled c) {
-            pending.candidates.add(new JournalEntry.Candidate(c.kind().name().toLowerCase(), c.task(), c.goal(), c.distance(),
+            pending.candidates.add(new JournalEntry.AskedGoal(c.kind().name().toLowerCase(), c.task(), c.goal(), c.distance(),
                     c.status() == null ? "not-asked" : c.status().name().toLowerCase()));
         } else if (pending != null && event instanceof RepairEvents.Spliced s) {
             flush(true, s.plan(), null, null);

@@ -133,7 +133,7 @@ public final class HistoryRanking {
 
     private Evidence tryRepair(JournalEntry e, Hypothesis h, List<org.reknit.symbolic.OperatorSchema> operators) {
         List<List<Literal>> goals = new ArrayList<>();
-        for (JournalEntry.Candidate c : e.candidates()) {
+        for (JournalEntry.AskedGoal c : e.candidates()) {
             List<Literal> g = GoalText.parse(c.goal());
             if (g != null) goals.add(g);
         }

@@ -10,7 +10,7 @@ import java.util.Map;
  */
 public record JournalEntry(String model, String scenario, String kind, String task, String node, String detail,
                            String javascript, String twin, Map<String, String> slots, List<String> state,
-                           Map<String, List<String>> objects, List<Candidate> candidates, boolean repaired, List<String> plan,
+                           Map<String, List<String>> objects, List<AskedGoal> candidates, boolean repaired, List<String> plan,
                            String why, String reason) {
     public JournalEntry {
         slots = slots == null ? Map.of() : Map.copyOf(slots);
@@ -21,5 +21,5 @@ public record JournalEntry(String model, String scenario, String kind, String ta
     }
 
     /** A candidate goal put to the planner: its condition's kind and task, the ground goal, the planner's status. */
-    public record Candidate(String kind, String task, String goal, int distance, String status) { }
+    public record AskedGoal(String kind, String task, String goal, int distance, String status) { }
 }

@@ -20,7 +20,7 @@ public sealed interface JsExpression {
         }
     }
 
-    record Literal(Kind kind, String text) implements JsExpression {
+    record Constant(Kind kind, String text) implements JsExpression {
         public enum Kind { NUMBER, STRING, TRUE, FALSE, NULL, UNDEFINED }
 
         @Override public String toString() {
@@ -51,9 +51,25 @@ public sealed interface JsExpression {
         }
 
         private String wrap(JsExpression e) {
-            return e instanceof Binary b && JsParser.precedence(b.operator) <= JsParser.precedence(operator)
+            return e instanceof Binary b && precedence(b.operator) <= precedence(operator)
                     && !(b.operator.equals(operator) && (operator.equals("&&") || operator.equals("||")))
                     ? "(" + e + ")" : e.toString();
+        }
+
+        /** How tightly the operator binds, 1 loosest; 0 for what is not a binary operator. */
+        static int precedence(String op) {
+            return switch (op) {
+                case "||", "??" -> 1;
+                case "&&" -> 2;
+                case "|" -> 3;
+                case "^" -> 4;
+                case "&" -> 5;
+                case "===", "!==", "==", "!=" -> 6;
+                case "<", ">", "<=", ">=", "instanceof", "in" -> 7;
+                case "+", "-" -> 9;
+                case "*", "/", "%" -> 10;
+                default -> 0;
+            };
         }
     }
 

@@ -1,7 +1,7 @@
 package org.reknit.assist;
 
 import org.reknit.assist.JsExpression.Binary;
-import org.reknit.assist.JsExpression.Literal;
+import org.reknit.assist.JsExpression.Constant;
 import org.reknit.assist.JsExpression.Unary;
 
 /**
@@ -43,8 +43,8 @@ final class JsNormal {
     }
 
     private static Boolean bool(JsExpression e) {
-        if (e instanceof Literal l && l.kind() == Literal.Kind.TRUE) return Boolean.TRUE;
-        if (e instanceof Literal l && l.kind() == Literal.Kind.FALSE) return Boolean.FALSE;
+        if (e instanceof Constant l && l.kind() == Constant.Kind.TRUE) return Boolean.TRUE;
+        if (e instanceof Constant l && l.kind() == Constant.Kind.FALSE) return Boolean.FALSE;
         return null;
     }
 }

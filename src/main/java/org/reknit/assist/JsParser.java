@@ -41,21 +41,6 @@ public final class JsParser {
         return e;
     }
 
-    static int precedence(String op) {
-        return switch (op) {
-            case "||", "??" -> 1;
-            case "&&" -> 2;
-            case "|" -> 3;
-            case "^" -> 4;
-            case "&" -> 5;
-            case "===", "!==", "==", "!=" -> 6;
-            case "<", ">", "<=", ">=", "instanceof", "in" -> 7;
-            case "+", "-" -> 9;
-            case "*", "/", "%" -> 10;
-            default -> 0;
-        };
-    }
-
     private static final String[] BINARY = {"===", "!==", "==", "!=", "<=", ">=", "&&", "||", "??", "<", ">",
             "+", "-", "*", "/", "%", "&", "|", "^"};
 
@@ -80,10 +65,10 @@ public final class JsParser {
         while (true) {
             skipSpace();
             String op = binaryOperator();
-            if (op == null || precedence(op) < minPrecedence) break;
+            if (op == null || JsExpression.Binary.precedence(op) < minPrecedence) break;
             pos += op.length();
             if (++operators > MAX_OPERATORS) throw error("the expression has more than " + MAX_OPERATORS + " operators");
-            JsExpression right = binary(precedence(op) + 1);
+            JsExpression right = binary(JsExpression.Binary.precedence(op) + 1);
             left = new JsExpression.Binary(op, left, right);
         }
         depth--;
@@ -137,7 +122,7 @@ public final class JsParser {
                 pos++;
                 JsExpression key = expression();
                 expect(']');
-                e = key instanceof JsExpression.Literal l && l.kind() == JsExpression.Literal.Kind.STRING
+                e = key instanceof JsExpression.Constant l && l.kind() == JsExpression.Constant.Kind.STRING
                         && l.text().matches("[A-Za-z_$][A-Za-z0-9_$]*")
                         ? new JsExpression.Member(e, l.text(), null) : new JsExpression.Member(e, null, key);
             } else if (peek('(')) {
@@ -173,10 +158,10 @@ public final class JsParser {
         if (isIdentifierStart(c)) {
             String id = identifier();
             return switch (id) {
-                case "true" -> new JsExpression.Literal(JsExpression.Literal.Kind.TRUE, id);
-                case "false" -> new JsExpression.Literal(JsExpression.Literal.Kind.FALSE, id);
-                case "null" -> new JsExpression.Literal(JsExpression.Literal.Kind.NULL, id);
-                case "undefined" -> new JsExpression.Literal(JsExpression.Literal.Kind.UNDEFINED, id);
+                case "true" -> new JsExpression.Constant(JsExpression.Constant.Kind.TRUE, id);
+                case "false" -> new JsExpression.Constant(JsExpression.Constant.Kind.FALSE, id);
+                case "null" -> new JsExpression.Constant(JsExpression.Constant.Kind.NULL, id);
+                case "undefined" -> new JsExpression.Constant(JsExpression.Constant.Kind.UNDEFINED, id);
                 case "function", "new", "class", "this", "var", "let", "const", "delete", "void", "yield", "await" ->
                         throw error("'" + id + "' is not read");
                 default -> new JsExpression.Name(id);
@@ -206,7 +191,7 @@ public final class JsParser {
         }
         if (pos >= src.length()) throw new JsParseException("a string that does not end", start);
         pos++;
-        return new JsExpression.Literal(JsExpression.Literal.Kind.STRING, b.toString());
+        return new JsExpression.Constant(JsExpression.Constant.Kind.STRING, b.toString());
     }
 
     private JsExpression number() {
@@ -215,7 +200,7 @@ public final class JsParser {
         String text = src.substring(start, pos);
         try {
             double d = Double.parseDouble(text);
-            return new JsExpression.Literal(JsExpression.Literal.Kind.NUMBER, canonical(d));
+            return new JsExpression.Constant(JsExpression.Constant.Kind.NUMBER, canonical(d));
         } catch (NumberFormatException e) {
             throw new JsParseException("the number '" + text + "' is not read", start);
         }

@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 
 import org.reknit.assist.JsExpression.Binary;
-import org.reknit.assist.JsExpression.Literal;
+import org.reknit.assist.JsExpression.Constant;
 import org.reknit.assist.JsExpression.Member;
 import org.reknit.assist.JsExpression.Unary;
 
@@ -37,7 +37,7 @@ final class ProbeInverter {
                 out.add(target + " = " + value + ";");
             } else {
                 // any value other than the one compared with; null unless that is the one
-                boolean nullish = value instanceof Literal l && (l.kind() == Literal.Kind.NULL || l.kind() == Literal.Kind.UNDEFINED);
+                boolean nullish = value instanceof Constant l && (l.kind() == Constant.Kind.NULL || l.kind() == Constant.Kind.UNDEFINED);
                 out.add(target + " = " + (nullish ? "{}" : "(" + value + ") === null ? {} : null") + ";");
             }
             return true;

@@ -87,7 +87,7 @@ public record ScriptEffects(String task, int trials, List<Literal> effects, List
                     break;
                 }
             }
-            args.add(slot == null ? new Term.Constant(arg) : new Term.SlotRef(slot));
+            args.add(slot == null ? new Term.Constant(arg) : new Term.TaskSlot(slot));
         }
         return new Atom(a.predicate(), args);
     }
@@ -95,7 +95,7 @@ public record ScriptEffects(String task, int trials, List<Literal> effects, List
     private static GroundAtom groundIn(Atom atom, Map<String, String> slots) {
         List<String> args = new ArrayList<>();
         for (Term t : atom.args()) {
-            String s = t instanceof Term.SlotRef r ? slots.get(r.slot()) : t.toString();
+            String s = t instanceof Term.TaskSlot r ? slots.get(r.slot()) : t.toString();
             if (s == null) return null;
             args.add(s);
         }

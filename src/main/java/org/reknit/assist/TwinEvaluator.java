@@ -42,7 +42,7 @@ final class TwinEvaluator {
         for (Literal l : twin) {
             List<Term> args = new ArrayList<>();
             for (Term t : l.atom().args()) {
-                if (t instanceof Term.SlotRef r) {
+                if (t instanceof Term.TaskSlot r) {
                     String symbol = slotSymbols.get(r.slot());
                     args.add(symbol == null ? new Term.Variable("S_" + r.slot(), null) : new Term.Constant(symbol));
                 } else {

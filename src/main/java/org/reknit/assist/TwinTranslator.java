@@ -6,11 +6,12 @@ import java.util.List;
 import java.util.Map;
 
 import org.reknit.assist.JsExpression.Binary;
-import org.reknit.assist.JsExpression.Literal;
+import org.reknit.assist.JsExpression.Constant;
 import org.reknit.assist.JsExpression.Member;
 import org.reknit.assist.JsExpression.Name;
 import org.reknit.assist.JsExpression.Unary;
 import org.reknit.model.Atom;
+import org.reknit.model.Literal;
 import org.reknit.model.Slot;
 import org.reknit.model.TaskClass;
 import org.reknit.model.Term;
@@ -36,7 +37,7 @@ public final class TwinTranslator {
 
     /** Translates {@code script}, a condition whose {@code $this} is an instance of {@code owner}. */
     public Translation translate(String script, TaskClass owner) {
-        List<org.reknit.model.Literal> literals = new ArrayList<>();
+        List<Literal> literals = new ArrayList<>();
         List<Translation.Untranslated> left = new ArrayList<>();
         if (vocabulary.world() == null) {
             left.add(new Translation.Untranslated(script.strip(), "the model has no <s:world>: there are no fluents"));
@@ -53,7 +54,7 @@ public final class TwinTranslator {
         return new Translation(literals, left);
     }
 
-    private void conjuncts(JsExpression e, boolean positive, TaskClass owner, List<org.reknit.model.Literal> out,
+    private void conjuncts(JsExpression e, boolean positive, TaskClass owner, List<Literal> out,
                            List<Translation.Untranslated> left) {
         if (e instanceof Binary b && b.operator().equals(positive ? "&&" : "||")) {
             conjuncts(b.left(), positive, owner, out, left);
@@ -69,21 +70,21 @@ public final class TwinTranslator {
             left.add(new Translation.Untranslated(shown, "a disjunction has no form as a conjunction of literals"));
             return;
         }
-        if (e instanceof Literal l && (l.kind() == Literal.Kind.TRUE || l.kind() == Literal.Kind.FALSE)) {
-            if ((l.kind() == Literal.Kind.TRUE) != positive) left.add(new Translation.Untranslated(shown, "it is always false"));
+        if (e instanceof Constant l && (l.kind() == Constant.Kind.TRUE || l.kind() == Constant.Kind.FALSE)) {
+            if ((l.kind() == Constant.Kind.TRUE) != positive) left.add(new Translation.Untranslated(shown, "it is always false"));
             return;
         }
         for (WorldVocabulary.FluentProbe p : vocabulary.probes()) {
             Map<String, Term> bound = new LinkedHashMap<>();
             if (match(p.probe(), e, p, bound, owner)) {
-                add(out, new org.reknit.model.Literal(positive, atom(p, bound)));
+                add(out, new Literal(positive, atom(p, bound)));
                 return;
             }
             // the probe is itself a negation: the conjunct matches its operand
             if (p.probe() instanceof Unary u && u.operator().equals("!")) {
                 bound.clear();
                 if (match(u.operand(), e, p, bound, owner)) {
-                    add(out, new org.reknit.model.Literal(!positive, atom(p, bound)));
+                    add(out, new Literal(!positive, atom(p, bound)));
                     return;
                 }
             }
@@ -115,7 +116,7 @@ public final class TwinTranslator {
         }
     }
 
-    private static void add(List<org.reknit.model.Literal> out, org.reknit.model.Literal l) {
+    private static void add(List<Literal> out, Literal l) {
         if (!out.contains(l)) out.add(l);
     }
 
@@ -134,7 +135,7 @@ public final class TwinTranslator {
             return before == null || before.equals(t);
         }
         if (probe instanceof Name n) return e instanceof Name m && m.name().equals(n.name());
-        if (probe instanceof Literal l) return e instanceof Literal m && m.equals(l);
+        if (probe instanceof Constant l) return e instanceof Constant m && m.equals(l);
         if (probe instanceof Member pm) {
             if (!(e instanceof Member em)) return false;
             if (pm.property() != null ? !pm.property().equals(em.property()) : em.computed() == null
@@ -173,11 +174,11 @@ public final class TwinTranslator {
             Slot s = owner.slot(m.property());
             if (s == null) return null;
             if (s.type() != null && type != null && !s.type().equals(type)) return null;
-            return new Term.SlotRef(s.name());
+            return new Term.TaskSlot(s.name());
         }
         WorldVocabulary.ObjectName o = vocabulary.object(e);
         if (o != null) return type == null || type.equals(o.type()) ? new Term.Constant(o.symbol()) : null;
-        if (e instanceof Literal l && (l.kind() == Literal.Kind.STRING || l.kind() == Literal.Kind.NUMBER)
+        if (e instanceof Constant l && (l.kind() == Constant.Kind.STRING || l.kind() == Constant.Kind.NUMBER)
                 && SYMBOL.matcher(l.text()).matches()) {
             return new Term.Constant(l.text());
         }

@@ -14,7 +14,7 @@ import org.reknit.experiment.Experiment;
 import org.reknit.experiment.ExperimentBounds;
 import org.reknit.experiment.ExperimentConfig;
 import org.reknit.experiment.ExperimentResults;
-import org.reknit.experiment.Progress;
+import org.reknit.experiment.TrialProgress;
 import org.reknit.experiment.ProgressBar;
 import org.reknit.experiment.ResultFiles;
 import org.reknit.experiment.Shape;
@@ -79,14 +79,14 @@ public final class ExperimentCommand implements Callable<Integer> {
     static final String PARTIAL_TRIALS = "trials.partial.csv";
 
     private final Supplier<Supplier<TrialRunner>> runnerFactory;
-    private final Supplier<Progress> progressFactory;
+    private final Supplier<TrialProgress> progressFactory;
 
     public ExperimentCommand() {
         this(TrialRunners::pipeline, ProgressBar::onStderr);
     }
 
     /** With other runners and progress output (tests, other front ends). */
-    public ExperimentCommand(Supplier<Supplier<TrialRunner>> runnerFactory, Supplier<Progress> progressFactory) {
+    public ExperimentCommand(Supplier<Supplier<TrialRunner>> runnerFactory, Supplier<TrialProgress> progressFactory) {
         this.runnerFactory = runnerFactory;
         this.progressFactory = progressFactory;
     }

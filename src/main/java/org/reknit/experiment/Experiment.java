@@ -22,16 +22,16 @@ import java.util.function.Supplier;
 public final class Experiment {
     private final ExperimentConfig config;
     private final Supplier<TrialRunner> runners;
-    private final Progress progress;
+    private final TrialProgress progress;
     private final SyntheticModelGenerator generator;
     private final Consumer<TrialRecord> onRecord;
 
-    public Experiment(ExperimentConfig config, Supplier<TrialRunner> runners, Progress progress) {
+    public Experiment(ExperimentConfig config, Supplier<TrialRunner> runners, TrialProgress progress) {
         this(config, runners, progress, r -> { });
     }
 
     /** {@code onRecord} gets each trial as it ends, from the worker threads, so a stopped run keeps what it did. */
-    public Experiment(ExperimentConfig config, Supplier<TrialRunner> runners, Progress progress,
+    public Experiment(ExperimentConfig config, Supplier<TrialRunner> runners, TrialProgress progress,
                       Consumer<TrialRecord> onRecord) {
         this.config = config;
         this.runners = runners;

@@ -136,8 +136,4 @@ public final class LineChartSvg {
     private static double py(double y) {
         return HEIGHT - BOTTOM - y * (HEIGHT - TOP - BOTTOM);
     }
-
-    static String escape(String s) {
-        return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace("\"", "&quot;");
-    }
 }

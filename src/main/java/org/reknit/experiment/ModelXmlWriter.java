@@ -23,7 +23,7 @@ final class ModelXmlWriter {
     String write(String about) {
         out.append("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
         out.append("<taskModel xmlns=\"").append(CEA_NAMESPACE).append("\" xmlns:s=\"").append(SYMBOLIC_NAMESPACE)
-                .append("\" about=\"").append(escape(about)).append("\">\n");
+                .append("\" about=\"").append(XmlText.escape(about)).append("\">\n");
         world();
         for (SyntheticTask task : tree.tasksInPreorder()) {
             if (task.primitive()) primitive(task);
@@ -67,14 +67,14 @@ final class ModelXmlWriter {
         condition("postcondition", effect, effect, task.postconditionTwin);
         String set = "world." + SyntheticTree.fact(task.effect) + " = true;";
         String script = task.hasPrecondition() ? "if (" + js(task.scriptRequirements()) + ") " + set : set;
-        out.append("<script>").append(escape(script)).append("</script>\n");
+        out.append("<script>").append(XmlText.escape(script)).append("</script>\n");
         out.append("</task>\n");
     }
 
     private void condition(String element, int[] procedural, int[] symbolic, boolean twin) {
         out.append('<').append(element);
         if (twin) out.append(" s:strips=\"").append(strips(symbolic)).append('"');
-        out.append('>').append(escape(js(procedural))).append("</").append(element).append(">\n");
+        out.append('>').append(XmlText.escape(js(procedural))).append("</").append(element).append(">\n");
     }
 
     /**
@@ -92,9 +92,5 @@ final class ModelXmlWriter {
 
     static String strips(int[] facts) {
         return Arrays.stream(facts).mapToObj(SyntheticTree::fact).collect(Collectors.joining(", "));
-    }
-
-    private static String escape(String text) {
-        return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace("\"", "&quot;");
     }
 }

@@ -8,7 +8,7 @@ import java.util.function.LongSupplier;
  * Progress on stderr: on a terminal one line redrawn in place (done/total, trials/s, ETA), at most
  * five times a second; otherwise (a log file, CI) a plain line at every further 10 %.
  */
-public final class ProgressBar implements Progress {
+public final class ProgressBar implements TrialProgress {
     private static final long REDRAW_NANOS = 200_000_000L;
     private static final int WIDTH = 30;
 

@@ -41,7 +41,7 @@ final class SvgCanvas implements ChartCanvas {
         }
         svg.append("<polyline fill=\"none\" stroke=\"").append(colour).append("\" stroke-width=\"").append(trim(width)).append('"');
         if (!dash.isEmpty()) svg.append(" stroke-dasharray=\"").append(dash).append('"');
-        svg.append(" points=\"").append(p).append("\"><title>").append(LineChartSvg.escape(title)).append("</title></polyline>\n");
+        svg.append(" points=\"").append(p).append("\"><title>").append(XmlText.escape(title)).append("</title></polyline>\n");
     }
 
     @Override
@@ -55,7 +55,7 @@ final class SvgCanvas implements ChartCanvas {
         if (size != 12) svg.append(" font-size=\"").append(trim(size)).append('"');
         if (bold) svg.append(" font-weight=\"bold\"");
         if (rotated) svg.append(String.format(Locale.ROOT, " transform=\"rotate(-90 %.1f %.1f)\"", x, y));
-        svg.append('>').append(LineChartSvg.escape(content)).append("</text>\n");
+        svg.append('>').append(XmlText.escape(content)).append("</text>\n");
     }
 
     private static String trim(double v) {

@@ -1,14 +1,14 @@
 package org.reknit.experiment;
 
 /** Told as trials finish; called from worker threads. */
-public interface Progress {
+public interface TrialProgress {
     void started(int total);
 
     void advanced(int done);
 
     void finished();
 
-    Progress NONE = new Progress() {
+    TrialProgress NONE = new TrialProgress() {
         @Override public void started(int total) { }
         @Override public void advanced(int done) { }
         @Override public void finished() { }

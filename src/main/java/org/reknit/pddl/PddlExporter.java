@@ -318,7 +318,7 @@ public final class PddlExporter {
 
         private String arg(Term t) {
             if (t instanceof Term.Constant c) return name(c.name());
-            if (t instanceof Term.SlotRef r) return "?" + r.slot();
+            if (t instanceof Term.TaskSlot r) return "?" + r.slot();
             return "?" + legal(((Term.Variable) t).name());
         }
 
@@ -443,7 +443,7 @@ public final class PddlExporter {
                 alice.tuprolog.Term a = s.getArg(i).getTerm();
                 if (a instanceof Var v) {
                     String n = names.computeIfAbsent(v, k -> "?v" + names.size());
-                    args.add(new Term.SlotRef(n.substring(1)));
+                    args.add(new Term.TaskSlot(n.substring(1)));
                 } else {
                     String c = PrologTerms.constantText(a);
                     if (c == null) throw new IllegalArgumentException("PDDL export: rule " + clause + " has a compound argument");

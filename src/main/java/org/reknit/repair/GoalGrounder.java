@@ -42,7 +42,7 @@ final class GoalGrounder {
         for (Literal l : c.condition().literals()) {
             List<Term> args = new ArrayList<>();
             for (Term t : l.atom().args()) {
-                if (!(t instanceof Term.SlotRef ref)) {
+                if (!(t instanceof Term.TaskSlot ref)) {
                     args.add(t);
                     continue;
                 }

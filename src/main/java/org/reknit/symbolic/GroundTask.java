@@ -91,11 +91,11 @@ final class GroundTask {
      * goals asked of it: each goal's task only drops the effects on predicates irrelevant to it.
      */
     static final class Groundings {
-        private final Map<OperatorSchema, List<Candidate>> bySchema = new java.util.IdentityHashMap<>();
+        private final Map<OperatorSchema, List<AtomAction>> bySchema = new java.util.IdentityHashMap<>();
         private int actions;
 
-        private List<Candidate> of(OperatorSchema op, PlanningProblem problem, Vocabulary vocabulary) {
-            List<Candidate> ground = bySchema.get(op);
+        private List<AtomAction> of(OperatorSchema op, PlanningProblem problem, Vocabulary vocabulary) {
+            List<AtomAction> ground = bySchema.get(op);
             if (ground == null) {
                 ground = new ArrayList<>();
                 ground(op, problem, vocabulary, null, ground);
@@ -111,9 +111,9 @@ final class GroundTask {
     static GroundTask build(PlanningProblem problem, Vocabulary vocabulary, RelevanceFilter.Relevant relevant,
                             Groundings groundings) {
         Set<String> keep = relevant.predicates();
-        List<Candidate> candidates = new ArrayList<>();
+        List<AtomAction> candidates = new ArrayList<>();
         for (OperatorSchema op : relevant.operators()) {
-            for (Candidate c : groundings.of(op, problem, vocabulary)) candidates.add(c.keeping(keep));
+            for (AtomAction c : groundings.of(op, problem, vocabulary)) candidates.add(c.keeping(keep));
             if (candidates.size() > MAX_GROUND_ACTIONS) throw tooManyGroundActions();
         }
 
@@ -132,7 +132,7 @@ final class GroundTask {
         Set<GroundAtom> deletable = new TreeSet<>();
         for (int i = 0; i < candidates.size(); i++) {
             if (!enabled[i]) continue;
-            Candidate c = candidates.get(i);
+            AtomAction c = candidates.get(i);
             operators.add(new GroundOperator(c.action, idsOf(c.pos, ids), idsOf(c.neg, ids), c.prologPre,
                     idsOf(c.add, ids), idsOf(c.del, ids)));
             deletable.addAll(c.del);
@@ -202,7 +202,7 @@ final class GroundTask {
     }
 
     /** The delete-relaxation fixpoint, counter based: marks the candidates whose fluent preconditions become reachable. */
-    private static boolean[] relax(List<Candidate> candidates, Set<GroundAtom> reached) {
+    private static boolean[] relax(List<AtomAction> candidates, Set<GroundAtom> reached) {
         boolean[] enabled = new boolean[candidates.size()];
         int[] missing = new int[candidates.size()];
         Map<GroundAtom, List<Integer>> waiting = new HashMap<>();
@@ -233,13 +233,14 @@ final class GroundTask {
         return enabled;
     }
 
-    private record Candidate(GroundAction action, List<GroundAtom> pos, List<GroundAtom> neg,
-                             List<GroundOperator.GroundLiteral> prologPre, List<GroundAtom> add, List<GroundAtom> del) {
+    /** A ground action over atoms, before the relaxed analysis keeps it and its atoms get ids. */
+    private record AtomAction(GroundAction action, List<GroundAtom> pos, List<GroundAtom> neg,
+                              List<GroundOperator.GroundLiteral> prologPre, List<GroundAtom> add, List<GroundAtom> del) {
         /** This action with its effects on other predicates than {@code keep} left out. */
-        Candidate keeping(Set<String> keep) {
+        AtomAction keeping(Set<String> keep) {
             List<GroundAtom> a = only(add, keep);
             List<GroundAtom> d = only(del, keep);
-            return a == add && d == del ? this : new Candidate(action, pos, neg, prologPre, a, d);
+            return a == add && d == del ? this : new AtomAction(action, pos, neg, prologPre, a, d);
         }
 
         private static List<GroundAtom> only(List<GroundAtom> atoms, Set<String> keep) {
@@ -260,13 +261,13 @@ final class GroundTask {
     }
 
     private static void ground(OperatorSchema op, PlanningProblem problem, Vocabulary vocabulary, Set<String> keep,
-                               List<Candidate> out) {
+                               List<AtomAction> out) {
         List<Parameter> params = op.parameters();
         List<List<String>> domains = new ArrayList<>();
         for (Parameter p : params) domains.add(problem.objectsOf(p.type()));
         int[] index = new int[params.size()];
         for (List<String> d : domains) if (d.isEmpty()) return;
-        List<Map<String, String>> existentials = OperatorVariables.bindings(op, problem);
+        List<Map<String, String>> existentials = OperatorVariables.bindings(op, problem, MAX_GROUND_ACTIONS);
         Map<String, String> binding = new HashMap<>();
         while (true) {
             binding.clear();
@@ -279,16 +280,16 @@ final class GroundTask {
             // One ground action per instance of the precondition's variables: they are not parameters, so each
             // instance is the same step of a plan, applicable when any of them is.
             for (Map<String, String> vars : existentials) {
-                out.add(candidate(op, args, binding, vars, problem, vocabulary, keep));
+                out.add(atomAction(op, args, binding, vars, problem, vocabulary, keep));
                 if (out.size() > MAX_GROUND_ACTIONS) throw tooManyGroundActions();
             }
             if (!Combinations.next(index, domains)) return;
         }
     }
 
-    private static Candidate candidate(OperatorSchema op, List<String> args, Map<String, String> binding,
-                                       Map<String, String> vars, PlanningProblem problem, Vocabulary vocabulary,
-                                       Set<String> keep) {
+    private static AtomAction atomAction(OperatorSchema op, List<String> args, Map<String, String> binding,
+                                        Map<String, String> vars, PlanningProblem problem, Vocabulary vocabulary,
+                                        Set<String> keep) {
         List<GroundAtom> pos = new ArrayList<>();
         List<GroundAtom> neg = new ArrayList<>();
         List<GroundOperator.GroundLiteral> prolog = new ArrayList<>();
@@ -302,25 +303,9 @@ final class GroundTask {
             }
         }
         List<GroundAtom> add = new ArrayList<>();
-        for (Atom a : op.addEffects()) if (keep == null || keep.contains(a.indicator())) add.add(substitute(a, binding));
+        for (Atom a : op.addEffects()) if (keep == null || keep.contains(a.indicator())) add.add(GroundAtom.substitute(a, binding));
         List<GroundAtom> del = new ArrayList<>();
-        for (Atom a : op.deleteEffects()) if (keep == null || keep.contains(a.indicator())) del.add(substitute(a, binding));
-        return new Candidate(new GroundAction(op.name(), args), pos, neg, prolog, add, del);
-    }
-
-    static GroundAtom substitute(Atom atom, Map<String, String> binding) {
-        return substitute(atom, binding, Map.of());
-    }
-
-    /** {@code binding} gives the parameters (?slot), {@code vars} the precondition's variables. */
-    static GroundAtom substitute(Atom atom, Map<String, String> binding, Map<String, String> vars) {
-        List<String> args = new ArrayList<>(atom.arity());
-        for (Term t : atom.args()) {
-            if (t instanceof Term.Constant c) args.add(c.name());
-            else if (t instanceof Term.SlotRef r) args.add(binding.get(r.slot()));
-            else if (t instanceof Term.Variable v && vars.containsKey(v.name())) args.add(vars.get(v.name()));
-            else throw new IllegalArgumentException("not ground: " + atom);
-        }
-        return new GroundAtom(atom.predicate(), args);
+        for (Atom a : op.deleteEffects()) if (keep == null || keep.contains(a.indicator())) del.add(GroundAtom.substitute(a, binding));
+        return new AtomAction(new GroundAction(op.name(), args), pos, neg, prolog, add, del);
     }
 }

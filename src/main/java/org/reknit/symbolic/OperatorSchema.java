@@ -6,7 +6,7 @@ import org.reknit.model.Atom;
 import org.reknit.model.Literal;
 
 /**
- * A lifted STRIPS operator. Parameters appear in the literals as {@code Term.SlotRef}; a parameter
+ * A lifted STRIPS operator. Parameters appear in the literals as {@code Term.TaskSlot}; a parameter
  * may occur only in the precondition (the planner then chooses it among the objects of its type).
  * An empty precondition means always applicable.
  */

@@ -20,8 +20,8 @@ import org.reknit.model.Term;
 final class OperatorVariables {
     private OperatorVariables() { }
 
-    /** Every assignment of the existential variables (one empty assignment when there are none). */
-    static List<Map<String, String>> bindings(OperatorSchema op, PlanningProblem problem) {
+    /** Every assignment of the existential variables (one empty assignment when there are none), at most {@code limit}. */
+    static List<Map<String, String>> bindings(OperatorSchema op, PlanningProblem problem, int limit) {
         Map<String, String> types = new LinkedHashMap<>();
         for (Literal l : op.precondition()) {
             if (!l.positive()) continue;
@@ -36,9 +36,9 @@ final class OperatorVariables {
                     Map<String, String> m = new HashMap<>(partial);
                     m.put(e.getKey(), object);
                     next.add(m);
-                    if (next.size() > GroundTask.MAX_GROUND_ACTIONS) {
+                    if (next.size() > limit) {
                         throw new IllegalArgumentException("the variables of " + op.name()
-                                + "'s precondition have more than " + GroundTask.MAX_GROUND_ACTIONS + " instances");
+                                + "'s precondition have more than " + limit + " instances");
                     }
                 }
             }
@@ -61,7 +61,7 @@ final class OperatorVariables {
                 types.put(v.name(), v.type());
             }
         }
-        if (free.isEmpty()) return List.of(GroundTask.substitute(l.atom(), binding, vars));
+        if (free.isEmpty()) return List.of(GroundAtom.substitute(l.atom(), binding, vars));
         List<Map<String, String>> all = new ArrayList<>();
         all.add(new HashMap<>(vars));
         for (String name : free) {
@@ -76,7 +76,7 @@ final class OperatorVariables {
             all = next;
         }
         List<GroundAtom> out = new ArrayList<>();
-        for (Map<String, String> m : all) out.add(GroundTask.substitute(l.atom(), binding, m));
+        for (Map<String, String> m : all) out.add(GroundAtom.substitute(l.atom(), binding, m));
         return out;
     }
 

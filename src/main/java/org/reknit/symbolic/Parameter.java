@@ -2,7 +2,7 @@ package org.reknit.symbolic;
 
 import java.util.Objects;
 
-/** A typed operator parameter; in the operator's literals it appears as {@code Term.SlotRef(name)}. */
+/** A typed operator parameter; in the operator's literals it appears as {@code Term.TaskSlot(name)}. */
 public record Parameter(String name, String type) {
     public Parameter {
         Objects.requireNonNull(name, "parameter name");

@@ -54,13 +54,13 @@ public final class PlanValidator {
                 binding.put(p.name(), value);
             }
             String notApplicable = null;
-            for (Map<String, String> vars : OperatorVariables.bindings(op, problem)) {
+            for (Map<String, String> vars : OperatorVariables.bindings(op, problem, GroundTask.MAX_GROUND_ACTIONS)) {
                 notApplicable = unmet(op, binding, vars, problem, vocabulary, rules, state);
                 if (notApplicable == null) break;
             }
             if (notApplicable != null) return new Validation(false, step, action + " is not applicable: " + notApplicable);
-            List<GroundAtom> del = op.deleteEffects().stream().map(a -> GroundTask.substitute(a, binding)).toList();
-            List<GroundAtom> add = op.addEffects().stream().map(a -> GroundTask.substitute(a, binding)).toList();
+            List<GroundAtom> del = op.deleteEffects().stream().map(a -> GroundAtom.substitute(a, binding)).toList();
+            List<GroundAtom> add = op.addEffects().stream().map(a -> GroundAtom.substitute(a, binding)).toList();
             state = state.apply(del, add);
         }
         boolean reached = onlyFluents(problem.goal(), vocabulary)

@@ -61,7 +61,7 @@ public final class PrologStripsPlanner implements Planner {
     private static final PlannerBounds WARM_UP_BOUNDS = new PlannerBounds(8, 20_000, 30_000);
 
     public PrologStripsPlanner warmUp() {
-        org.reknit.model.Term d = new org.reknit.model.Term.SlotRef("d");
+        org.reknit.model.Term d = new org.reknit.model.Term.TaskSlot("d");
         org.reknit.model.Atom locked = new org.reknit.model.Atom("locked", List.of(d));
         org.reknit.model.Atom open = new org.reknit.model.Atom("open", List.of(d));
         List<OperatorSchema> ops = List.of(

@@ -114,7 +114,7 @@ public final class Vocabulary {
     /** Variables are allowed in a precondition (existential, see OperatorVariables), not in effects. */
     private static void checkOperatorArgs(OperatorSchema op, Atom a, String where, boolean variablesAllowed) {
         for (Term t : a.args()) {
-            if (t instanceof Term.SlotRef ref && op.parameter(ref.slot()) == null) {
+            if (t instanceof Term.TaskSlot ref && op.parameter(ref.slot()) == null) {
                 throw new IllegalArgumentException(where + ": " + a + " uses ?" + ref.slot()
                         + ", which is not a parameter of " + op.name());
             }
@@ -128,7 +128,7 @@ public final class Vocabulary {
     private void checkGoalLiteral(Literal l) {
         requireKnown(l.atom(), "goal");
         for (Term t : l.atom().args()) {
-            if (t instanceof Term.SlotRef ref) {
+            if (t instanceof Term.TaskSlot ref) {
                 throw new IllegalArgumentException("goal: " + l.atom() + " still refers to slot ?" + ref.slot()
                         + "; give its symbol or an existential variable");
             }

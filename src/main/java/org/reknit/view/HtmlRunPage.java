@@ -50,7 +50,7 @@ public final class HtmlRunPage {
         out.append("<h2>Breakdowns</h2>\n");
         if (run.breakdowns().isEmpty()) out.append("<p>None.</p>\n");
         int n = 0;
-        for (RunRecorder.Breakdown b : run.breakdowns()) {
+        for (RunRecorder.RecordedBreakdown b : run.breakdowns()) {
             n++;
             out.append("<details class=\"breakdown\" id=\"breakdown-").append(n).append("\"").append(n == 1 ? " open" : "")
                     .append(">\n<summary>").append(n).append(". ").append(Markup.xml(b.title()))

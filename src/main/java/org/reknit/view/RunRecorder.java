@@ -26,17 +26,17 @@ public final class RunRecorder implements EventListener {
     private final Supplier<Node> root;
     private final long start = System.nanoTime();
     private final List<Entry> timeline = new ArrayList<>();
-    private final List<Breakdown> breakdowns = new ArrayList<>();
+    private final List<RecordedBreakdown> breakdowns = new ArrayList<>();
     private int entriesLeftOut;
     private int breakdownsLeftOut;
     private int conditionsEvaluated;
-    private Breakdown current;
+    private RecordedBreakdown current;
 
     /** What happened, {@code millis} after the recorder was made; {@code kind} is a CSS class of the page. */
     public record Entry(double millis, String kind, String text) { }
 
     /** One breakdown and its repair, as the page expands it. */
-    public static final class Breakdown {
+    public static final class RecordedBreakdown {
         final String title;
         final TreeShot before;
         final List<String> state = new ArrayList<>();
@@ -46,7 +46,7 @@ public final class RunRecorder implements EventListener {
         TreeShot after;
         String failure;
 
-        Breakdown(String title, TreeShot before) {
+        RecordedBreakdown(String title, TreeShot before) {
             this.title = title;
             this.before = before;
         }
@@ -75,7 +75,7 @@ public final class RunRecorder implements EventListener {
 
     public List<Entry> timeline() { return List.copyOf(timeline); }
 
-    public List<Breakdown> breakdowns() { return List.copyOf(breakdowns); }
+    public List<RecordedBreakdown> breakdowns() { return List.copyOf(breakdowns); }
 
     public int entriesLeftOut() { return entriesLeftOut; }
 
@@ -104,7 +104,7 @@ public final class RunRecorder implements EventListener {
             String title = e.kind().label() + " breakdown at " + e.node().path() + ": " + e.detail();
             add("breakdown", "BREAKDOWN " + title);
             if (breakdowns.size() < MAX_BREAKDOWNS) {
-                current = new Breakdown(title, shot());
+                current = new RecordedBreakdown(title, shot());
                 breakdowns.add(current);
             } else {
                 current = null;

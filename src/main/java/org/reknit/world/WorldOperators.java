@@ -106,7 +106,7 @@ public final class WorldOperators {
         for (Condition c : new Condition[]{t.precondition(), t.postcondition()}) {
             if (c == null || c.symbolic() == null) continue;
             for (Literal l : c.symbolic().literals()) {
-                for (Term a : l.atom().args()) if (a instanceof Term.SlotRef r) used.add(r.slot());
+                for (Term a : l.atom().args()) if (a instanceof Term.TaskSlot r) used.add(r.slot());
             }
         }
         return used;

@@ -26,7 +26,7 @@ class ExperimentCommandTest {
     }
 
     private static ExperimentCommand withFakeRunner() {
-        return new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> Progress.NONE);
+        return new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> TrialProgress.NONE);
     }
 
     @Test
@@ -51,7 +51,7 @@ class ExperimentCommandTest {
         Supplier<TrialRunner> unwired = () -> {
             throw new UnsupportedOperationException("repair layer not wired yet");
         };
-        int code = run(new ExperimentCommand(() -> unwired, () -> Progress.NONE),
+        int code = run(new ExperimentCommand(() -> unwired, () -> TrialProgress.NONE),
                 "--trials", "1", "--out", dir.toString());
         assertEquals(3, code);
         assertTrue(err.toString().contains("repair layer not wired yet"), err.toString());

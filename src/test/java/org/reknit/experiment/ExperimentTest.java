@@ -28,7 +28,7 @@ class ExperimentTest {
 
     @Test
     void everyTrialRunsOnceInAFixedOrderWithOneRunnerPerThread() {
-        ExperimentResults results = new Experiment(config(6, 3, null), () -> new FakeTrialRunner(-1), Progress.NONE).run();
+        ExperimentResults results = new Experiment(config(6, 3, null), () -> new FakeTrialRunner(-1), TrialProgress.NONE).run();
         assertEquals(2 * 3 * 6, results.records().size());
         int i = 0;
         for (Shape shape : SHAPES) {
@@ -50,8 +50,8 @@ class ExperimentTest {
 
     @Test
     void resultsDoNotDependOnTheNumberOfThreads() {
-        ExperimentResults one = new Experiment(config(5, 1, null), () -> new FakeTrialRunner(-1), Progress.NONE).run();
-        ExperimentResults four = new Experiment(config(5, 4, null), () -> new FakeTrialRunner(-1), Progress.NONE).run();
+        ExperimentResults one = new Experiment(config(5, 1, null), () -> new FakeTrialRunner(-1), TrialProgress.NONE).run();
+        ExperimentResults four = new Experiment(config(5, 4, null), () -> new FakeTrialRunner(-1), TrialProgress.NONE).run();
         assertEquals(withoutWallTime(ResultsCsv.trials(one.records())), withoutWallTime(ResultsCsv.trials(four.records())));
         for (int p = 0; p < one.aggregates().size(); p++) {
             assertEquals(one.aggregates().get(p).repairShare(), four.aggregates().get(p).repairShare());
@@ -60,7 +60,7 @@ class ExperimentTest {
 
     @Test
     void aFailingTrialIsRecordedAndTheOthersGoOn() {
-        ExperimentResults results = new Experiment(config(4, 2, null), () -> new FakeTrialRunner(2), Progress.NONE).run();
+        ExperimentResults results = new Experiment(config(4, 2, null), () -> new FakeTrialRunner(2), TrialProgress.NONE).run();
         long failed = results.records().stream().filter(r -> r.outcome().error() != null).count();
         assertEquals(SHAPES.size() * LEVELS.size(), failed);
         TrialRecord bad = results.records().get(2);
@@ -72,14 +72,14 @@ class ExperimentTest {
     void aRunnerThatCannotBeCreatedStopsTheExperiment() {
         Experiment experiment = new Experiment(config(3, 2, null), () -> {
             throw new UnsupportedOperationException("repair layer not wired yet");
-        }, Progress.NONE);
+        }, TrialProgress.NONE);
         UnsupportedOperationException e = assertThrows(UnsupportedOperationException.class, experiment::run);
         assertEquals("repair layer not wired yet", e.getMessage());
     }
 
     @Test
     void theFakeRepairShareRisesWithTheLevel() {
-        ExperimentResults results = new Experiment(config(40, 2, null), () -> new FakeTrialRunner(-1), Progress.NONE).run();
+        ExperimentResults results = new Experiment(config(40, 2, null), () -> new FakeTrialRunner(-1), TrialProgress.NONE).run();
         Aggregate low = results.aggregates().get(0);
         Aggregate high = results.aggregates().get(2);
         assertEquals(0.0, low.repairShare(), 0);
@@ -89,7 +89,7 @@ class ExperimentTest {
 
     @Test
     void modelsAreWrittenPerPointWhenAsked(@TempDir Path dir) throws Exception {
-        new Experiment(config(2, 2, dir.resolve("models")), () -> new FakeTrialRunner(-1), Progress.NONE).run();
+        new Experiment(config(2, 2, dir.resolve("models")), () -> new FakeTrialRunner(-1), TrialProgress.NONE).run();
         Path point = dir.resolve("models").resolve("2x2x2").resolve("p0.5");
         assertTrue(Files.exists(point.resolve("trial-1.xml")));
         assertTrue(Files.exists(point.resolve("trial-1.scenario.json")));
@@ -100,7 +100,7 @@ class ExperimentTest {
 
     @Test
     void resultFilesAreAllWritten(@TempDir Path dir) throws Exception {
-        ExperimentResults results = new Experiment(config(3, 2, null), () -> new FakeTrialRunner(-1), Progress.NONE).run();
+        ExperimentResults results = new Experiment(config(3, 2, null), () -> new FakeTrialRunner(-1), TrialProgress.NONE).run();
         List<Path> files = ResultFiles.write(dir, results);
         assertEquals(6, files.size());
         for (Path f : files) assertTrue(Files.size(f) > 0, f.toString());

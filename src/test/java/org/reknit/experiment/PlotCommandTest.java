@@ -28,7 +28,7 @@ class PlotCommandTest {
     }
 
     private static void experiment(Path dir, String shapes) {
-        CommandLine cli = new CommandLine(new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> Progress.NONE));
+        CommandLine cli = new CommandLine(new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> TrialProgress.NONE));
         cli.setOut(new PrintWriter(new StringWriter(), true));
         int code = cli.execute("--shapes", shapes, "--levels", "0,0.5,1", "--trials", "4", "--out", dir.toString());
         assertEquals(0, code);

@@ -77,11 +77,11 @@ class ShardMergeTest {
 
     @Test
     void shardsThatDoNotMakeOneExperimentAreRefusedSayingWhy(@TempDir Path dir) {
-        ExperimentCommand fake = new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> Progress.NONE);
+        ExperimentCommand fake = new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> TrialProgress.NONE);
         assertEquals(0, experiment(fake, dir.resolve("a"), "--shard", "1/3"));
-        assertEquals(0, experiment(new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> Progress.NONE),
+        assertEquals(0, experiment(new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> TrialProgress.NONE),
                 dir.resolve("b"), "--shard", "2/3"));
-        assertEquals(0, experiment(new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> Progress.NONE),
+        assertEquals(0, experiment(new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> TrialProgress.NONE),
                 dir.resolve("c"), "--shard", "3/3", "--seed", "12"));
         String a = dir.resolve("a").toString();
         String b = dir.resolve("b").toString();
@@ -101,10 +101,10 @@ class ShardMergeTest {
 
     @Test
     void aBadShardIsAUsageError(@TempDir Path dir) {
-        ExperimentCommand fake = new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> Progress.NONE);
+        ExperimentCommand fake = new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> TrialProgress.NONE);
         assertEquals(2, experiment(fake, dir, "--shard", "5/4"));
         assertTrue(err.toString().contains("--shard: shard 5 of 4: K must be between 1 and N"), err.toString());
-        assertEquals(2, experiment(new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> Progress.NONE),
+        assertEquals(2, experiment(new ExperimentCommand(() -> () -> new FakeTrialRunner(-1), () -> TrialProgress.NONE),
                 dir, "--shard", "half"));
         assertTrue(err.toString().contains("is not of the form K/N"), err.toString());
     }

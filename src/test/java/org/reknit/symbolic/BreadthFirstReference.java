@@ -79,14 +79,14 @@ final class BreadthFirstReference {
             Set<GroundAtom> neg = new HashSet<>();
             List<GroundOperator.GroundLiteral> derived = new ArrayList<>();
             for (Literal l : op.precondition()) {
-                GroundAtom a = GroundTask.substitute(l.atom(), binding);
+                GroundAtom a = GroundAtom.substitute(l.atom(), binding);
                 if (!vocabulary.isFluent(a.indicator())) derived.add(new GroundOperator.GroundLiteral(l.positive(), a));
                 else (l.positive() ? pos : neg).add(a);
             }
             List<GroundAtom> add = new ArrayList<>();
-            for (Atom a : op.addEffects()) add.add(GroundTask.substitute(a, binding));
+            for (Atom a : op.addEffects()) add.add(GroundAtom.substitute(a, binding));
             List<GroundAtom> del = new ArrayList<>();
-            for (Atom a : op.deleteEffects()) del.add(GroundTask.substitute(a, binding));
+            for (Atom a : op.deleteEffects()) del.add(GroundAtom.substitute(a, binding));
             out.add(new Ground(pos, neg, derived, add, del));
             return;
         }

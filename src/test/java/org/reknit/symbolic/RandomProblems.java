@@ -42,7 +42,7 @@ public final class RandomProblems {
             if (rnd.nextInt(3) == 0) {
                 List<String> names = op.parameters().stream().map(Parameter::name).toList();
                 Term arg = names.isEmpty() ? new Term.Constant(base.objectsOf("T").get(0))
-                        : new Term.SlotRef(names.get(rnd.nextInt(names.size())));
+                        : new Term.TaskSlot(names.get(rnd.nextInt(names.size())));
                 pre.add(new Literal(rnd.nextBoolean(), rnd.nextBoolean() ? new Atom("d", List.of(arg)) : new Atom("e", List.of())));
             }
             ops.add(new OperatorSchema(op.name(), op.parameters(), pre, op.addEffects(), op.deleteEffects()));
@@ -98,7 +98,7 @@ public final class RandomProblems {
 
     private static Term randomArg(Random rnd, List<String> params, List<String> objects, boolean goal) {
         if (goal && rnd.nextInt(5) == 0) return new Term.Variable(rnd.nextBoolean() ? "X" : "Y", null);
-        if (!params.isEmpty() && rnd.nextInt(5) != 0) return new Term.SlotRef(params.get(rnd.nextInt(params.size())));
+        if (!params.isEmpty() && rnd.nextInt(5) != 0) return new Term.TaskSlot(params.get(rnd.nextInt(params.size())));
         return new Term.Constant(objects.get(rnd.nextInt(objects.size())));
     }
 

@@ -41,7 +41,7 @@ final class Strips {
         List<Term> args = new ArrayList<>();
         for (String a : inner.split(",")) {
             String s = a.trim();
-            if (s.startsWith("?")) args.add(new Term.SlotRef(s.substring(1)));
+            if (s.startsWith("?")) args.add(new Term.TaskSlot(s.substring(1)));
             else if (Character.isUpperCase(s.charAt(0)) || s.startsWith("_")) args.add(new Term.Variable(s, null));
             else args.add(new Term.Constant(s));
         }

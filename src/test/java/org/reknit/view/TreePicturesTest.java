@@ -75,7 +75,7 @@ class TreePicturesTest {
         Picture p = door();
         String html = p.html();
         assertEquals(1, p.run().breakdowns().size());
-        RunRecorder.Breakdown b = p.run().breakdowns().get(0);
+        RunRecorder.RecordedBreakdown b = p.run().breakdowns().get(0);
         assertTrue(b.title().startsWith("precondition breakdown at Transport/navigate/walkthrough"), b.title());
         assertTrue(b.state().contains("locked(door1)"), String.valueOf(b.state()));
         assertFalse(b.candidates().isEmpty());

@@ -80,7 +80,7 @@ final class StripsParser {
             if (pattern) throw error("a fluent pattern takes variables such as D:Door, not ?slot");
             pos++;
             if (atEnd() || !isNameStart(text.charAt(pos))) throw error("expected a slot name after '?'");
-            return new Term.SlotRef(word());
+            return new Term.TaskSlot(word());
         }
         if (Character.isDigit(c) || c == '-') {
             return new Term.Constant(number());

@@ -140,7 +140,7 @@ final class SymbolicCheck {
                         + ", which rules derive; derived predicates are not effects, so this task cannot be an operator");
             }
             for (Term t : a.args()) {
-                if (!(t instanceof Term.SlotRef ref)) continue;
+                if (!(t instanceof Term.TaskSlot ref)) continue;
                 Slot slot = owner.slot(ref.slot());
                 if (slot == null) {
                     diagnostics.error(s.location(), "s:strips uses ?" + ref.slot() + ", but task '" + owner.id()

@@ -123,7 +123,7 @@ class ModelLoaderTest {
         Condition pre = door().task("Unlock").precondition();
         List<Literal> lits = pre.symbolic().literals();
         assertEquals(2, lits.size());
-        assertEquals(new Term.SlotRef("door"), lits.get(0).atom().args().get(0));
+        assertEquals(new Term.TaskSlot("door"), lits.get(0).atom().args().get(0));
         assertEquals(new Term.Constant("robot"), lits.get(1).atom().args().get(0));
         assertEquals(new Term.Variable("Room", null), lits.get(1).atom().args().get(1));
         assertEquals("locked(?door), at(robot, Room)", pre.symbolic().toString());

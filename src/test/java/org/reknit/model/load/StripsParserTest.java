@@ -27,7 +27,7 @@ class StripsParserTest {
         assertTrue(lits.get(0).positive());
         assertEquals("at/2", lits.get(0).atom().indicator());
         assertFalse(lits.get(1).positive());
-        assertEquals(new Term.SlotRef("item"), lits.get(1).atom().args().get(0));
+        assertEquals(new Term.TaskSlot("item"), lits.get(1).atom().args().get(0));
         assertEquals(List.of(), StripsParser.parseCondition("raining").get(0).atom().args());
         assertEquals(new Term.Constant("3"), StripsParser.parseCondition("count(3)").get(0).atom().args().get(0));
         assertEquals(new Term.Variable("X", null), StripsParser.parseCondition("at(X, r)").get(0).atom().args().get(0));
@@ -64,7 +64,7 @@ class StripsParserTest {
         Arbitrary<String> upper = Arbitraries.strings().withCharRange('a', 'z').ofMaxLength(4).map(s -> "V" + s);
         Arbitrary<Term> term = Arbitraries.oneOf(
                 lower.map(Term.Constant::new),
-                lower.map(Term.SlotRef::new),
+                lower.map(Term.TaskSlot::new),
                 upper.map(v -> new Term.Variable(v, null)),
                 Arbitraries.integers().between(0, 99).map(i -> new Term.Constant(Integer.toString(i))));
         Arbitrary<Atom> atom = Combinators.combine(lower, term.list().ofMaxSize(3)).as(Atom::new);

@@ -52,8 +52,8 @@ public final class SameWorldBenchmark {
     static PlanningProblem steps(int n) {
         List<String> objects = new ArrayList<>();
         for (int i = 0; i < n; i++) objects.add("n" + i);
-        Term a = new Term.SlotRef("a");
-        Term b = new Term.SlotRef("b");
+        Term a = new Term.TaskSlot("a");
+        Term b = new Term.TaskSlot("b");
         OperatorSchema step = new OperatorSchema("step", List.of(new Parameter("a", "N"), new Parameter("b", "N")),
                 List.of(new Literal(true, new Atom("f", List.of(a))), new Literal(true, new Atom("next", List.of(a, b)))),
                 List.of(new Atom("f", List.of(b))), List.of());
