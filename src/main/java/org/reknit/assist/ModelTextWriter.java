@@ -1,8 +1,11 @@
 package org.reknit.assist;
 
 import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.EnumMap;
 import java.util.Comparator;
 import java.util.List;
+import java.util.Map;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
@@ -28,10 +31,15 @@ public final class ModelTextWriter {
     public static String write(String xml, List<Insertion> insertions) {
         Matcher declared = DECLARED.matcher(xml);
         String prefix = declared.find() ? declared.group(1) : freePrefix(xml);
+        // Offsets and tags are indexed once: a generated model has thousands of conditions, and scanning
+        // the text from its start for each of them made writing quadratic in the model's size.
+        LineStarts lines = new LineStarts(xml);
+        Map<Condition.Kind, int[]> tagEnds = new EnumMap<>(Condition.Kind.class);
         List<int[]> at = new ArrayList<>();
         List<String> texts = new ArrayList<>();
         for (Insertion i : insertions) {
-            int offset = nameEnd(xml, i);
+            int[] ends = tagEnds.computeIfAbsent(i.kind(), k -> startTagNameEnds(xml, element(k)));
+            int offset = nameEnd(ends, lines.offset(i.location()), i);
             at.add(new int[]{offset, at.size()});
             texts.add(" " + prefix + ":strips=\"" + escape(i.strips()) + "\"");
         }
@@ -39,10 +47,15 @@ public final class ModelTextWriter {
             at.add(new int[]{rootNameEnd(xml), at.size()});
             texts.add(" xmlns:" + prefix + "=\"" + NAMESPACE + "\"");
         }
-        at.sort(Comparator.comparingInt((int[] a) -> a[0]).reversed());
-        StringBuilder b = new StringBuilder(xml);
-        for (int[] a : at) b.insert(a[0], texts.get(a[1]));
-        return b.toString();
+        // At one offset the later insertion comes first, as it always has.
+        at.sort(Comparator.comparingInt((int[] a) -> a[0]).thenComparing((int[] a) -> -a[1]));
+        StringBuilder b = new StringBuilder(xml.length() + 64 * at.size());
+        int copied = 0;
+        for (int[] a : at) {
+            b.append(xml, copied, a[0]).append(texts.get(a[1]));
+            copied = a[0];
+        }
+        return b.append(xml, copied, xml.length()).toString();
     }
 
     private static String freePrefix(String xml) {
@@ -51,20 +64,29 @@ public final class ModelTextWriter {
         return p;
     }
 
-    /** The offset just after the element name of the start tag that ends at the insertion's location. */
-    private static int nameEnd(String xml, Insertion i) {
-        String element = switch (i.kind()) {
+    private static String element(Condition.Kind kind) {
+        return switch (kind) {
             case PRECONDITION -> "precondition";
             case POSTCONDITION -> "postcondition";
             case APPLICABILITY -> "applicable";
         };
-        int end = offset(xml, i.location());
-        Pattern tag = Pattern.compile("<(?:[A-Za-z_][A-Za-z0-9_.-]*:)?" + element + "(?=[\\s/>])");
-        Matcher m = tag.matcher(xml);
-        int found = -1;
-        while (m.find() && m.start() < end) found = m.end();
-        if (found < 0) throw new IllegalArgumentException(i.location() + ": no <" + element + "> start tag found there");
-        return found;
+    }
+
+    /** Where the element name ends in each start tag of {@code element}, in text order. */
+    private static int[] startTagNameEnds(String xml, String element) {
+        Matcher m = Pattern.compile("<(?:[A-Za-z_][A-Za-z0-9_.-]*:)?" + element + "(?=[\\s/>])").matcher(xml);
+        List<Integer> ends = new ArrayList<>();
+        while (m.find()) ends.add(m.end());
+        return ends.stream().mapToInt(Integer::intValue).toArray();
+    }
+
+    /** The name end of the last start tag that begins before {@code end}, the end of the condition's start tag. */
+    private static int nameEnd(int[] nameEnds, int end, Insertion i) {
+        // A tag that begins before end has its name end at or before end (the name is inside the tag).
+        int k = Arrays.binarySearch(nameEnds, end);
+        int last = k >= 0 ? k : -k - 2;
+        if (last < 0) throw new IllegalArgumentException(i.location() + ": no <" + element(i.kind()) + "> start tag found there");
+        return nameEnds[last];
     }
 
     private static int rootNameEnd(String xml) {
@@ -78,16 +100,25 @@ public final class ModelTextWriter {
         throw new IllegalArgumentException("no root element");
     }
 
-    /** The character offset of a 1-based line and column (the column past the line's end is the line's end). */
-    private static int offset(String xml, SourceLocation l) {
-        int line = 1;
-        int i = 0;
-        while (line < l.line() && i < xml.length()) {
-            if (xml.charAt(i++) == '\n') line++;
+    /** Character offsets of 1-based lines and columns (a column past the line's end is the line's end). */
+    private static final class LineStarts {
+        private final String xml;
+        private final int[] starts;
+
+        LineStarts(String xml) {
+            this.xml = xml;
+            List<Integer> s = new ArrayList<>();
+            s.add(0);
+            for (int i = 0; i < xml.length(); i++) if (xml.charAt(i) == '\n') s.add(i + 1);
+            starts = s.stream().mapToInt(Integer::intValue).toArray();
         }
-        int lineEnd = xml.indexOf('\n', i);
-        if (lineEnd < 0) lineEnd = xml.length();
-        return Math.min(lineEnd, i + Math.max(0, l.column()));
+
+        int offset(SourceLocation l) {
+            int i = l.line() < 1 ? 0 : l.line() > starts.length ? xml.length() : starts[l.line() - 1];
+            int lineEnd = xml.indexOf('\n', i);
+            if (lineEnd < 0) lineEnd = xml.length();
+            return Math.min(lineEnd, i + Math.max(0, l.column()));
+        }
     }
 
     static String escape(String s) {
