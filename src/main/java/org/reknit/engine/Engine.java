@@ -325,7 +325,11 @@ public final class Engine {
                 forgetResume();
                 return r;
             }
-            if (stack.isEmpty()) return r;
+            if (stack.isEmpty()) {
+                // The walk unwound to a wait, a breakdown or nothing: no frame is left to take up.
+                forgetResume();
+                return r;
+            }
             Frame f = stack.get(stack.size() - 1);
             if (r instanceof Found.Stuck && f.stuck == null) f.stuck = r;
             if (r instanceof Found.Wait && f.wait == null) f.wait = r;
@@ -394,7 +398,7 @@ public final class Engine {
 
     /** Takes up the frames that pass through: the top one looks at its current child again. */
     private boolean resumeInto() {
-        if (!resumable || resumeEpoch != epoch.value()) return false;
+        if (!resumable || resumeEpoch != epoch.value() || passing == 0 || passing > stack.size()) return false;
         stack.subList(passing, stack.size()).clear();
         Frame top = stack.get(passing - 1);
         top.next = top.current;
