@@ -1,10 +1,12 @@
 package org.reknit.interaction;
 
+import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Collections;
+import java.util.Deque;
+import java.util.EnumMap;
 import java.util.IdentityHashMap;
 import java.util.List;
-import java.util.Set;
+import java.util.Map;
 
 import org.reknit.engine.Breakdown;
 import org.reknit.engine.BreakdownKind;
@@ -18,18 +20,24 @@ import org.reknit.symbolic.GroundAction;
 import org.reknit.symbolic.PrologStripsPlanner;
 
 /**
- * Repair inside a dialogue: a step whose turn has come (its predecessors done, its parent live) but whose
- * precondition is false is a breakdown; Reknit repairs it as in autonomous runs, and the plan's steps,
- * spliced before it, are then ordinary steps of the tree: the system proposes the ones it can do, the
- * others are asked of the user. Only models with a symbolic layer are repaired, and only in the first
- * goal (the repairer plans for {@code engine.goal()}).
+ * Repair inside a dialogue, by the repair layer of autonomous runs ({@link Repairer}, its bounds and its
+ * events). The breakdowns are those the engine's walk finds, read on the Guide's tree: a step whose turn has
+ * come (predecessors done, parent live, not optional, not started) with a false precondition; a live task
+ * not decomposed whose every recipe is inapplicable; an occurrence that failed (its postcondition false
+ * after the system or the user did it, its grounding script failed, or the user said it failed). They are
+ * looked for in every top-level goal, the focus's first, and repaired one after another; each plan is
+ * spliced into the goal it broke in, and its steps are then ordinary steps of the tree. A breakdown the
+ * repairer cannot mend (no plan, or the bounds: repairs per interaction, nesting) is said once and left to
+ * the person; after someone acts it is looked at again, unless the bounds refused it.
  */
 final class DialogueRepair {
     private final PlanTree tree;
     private final Phrasing phrasing;
     private final Repairer repairer;
-    /** A step is repaired at most once: a second breakdown there is left to the user. */
-    private final Set<Node> tried = Collections.newSetFromMap(new IdentityHashMap<>());
+    /** Occurrences that failed since the last turn, oldest first: each is a breakdown of its own. */
+    private final Deque<Breakdown> failures = new ArrayDeque<>();
+    /** What the repairer could not mend, by node and kind, and why: not asked again at every turn. */
+    private final Map<Node, Map<BreakdownKind, RepairAttempt.Why>> givenUp = new IdentityHashMap<>();
 
     private DialogueRepair(PlanTree tree, Phrasing phrasing, Repairer repairer) {
         this.tree = tree;
@@ -37,47 +45,137 @@ final class DialogueRepair {
         this.repairer = repairer;
     }
 
-    /** Null when the models have no symbolic layer: then nothing in the dialogue changes. */
-    static DialogueRepair forModels(PlanTree tree, Phrasing phrasing) {
+    /** Null when repair is off or the models have no symbolic layer: then the dialogue is CETask's alone. */
+    static DialogueRepair forModels(PlanTree tree, Phrasing phrasing, RepairOptions options) {
         boolean world = tree.engine().models().models().stream().anyMatch(m -> m.world() != null);
-        if (!world) return null;
-        return new DialogueRepair(tree, phrasing, new Repairer(tree.engine(), new PrologStripsPlanner(), RepairOptions.defaults()));
+        if (!world || !options.enabled()) return null;
+        return new DialogueRepair(tree, phrasing, new Repairer(tree.engine(), new PrologStripsPlanner(), options));
     }
 
-    /** Repairs the first broken step of the first goal, if any; the reply says why and what was planned. */
-    Reply.Repaired repairIfBroken() {
-        Node goal = tree.engine().goal();
-        if (goal == null || tree.isDone(goal) || tree.isFailed(goal)) return null;
-        Node broken = firstBroken(goal);
-        if (broken == null) return null;
-        tried.add(broken);
-        String why = "the precondition of " + phrasing.task(broken.task(), broken.self()) + " is false";
-        RepairAttempt a = repairer.repair(new Breakdown(BreakdownKind.PRECONDITION, broken, why));
-        tree.tick();
-        if (!(a instanceof RepairAttempt.Repaired r)) return null;
+    /** @return every attempt so far, in order, as the repair layer recorded it */
+    List<RepairAttempt> attempts() { return repairer.attempts(); }
+
+    /**
+     * An occurrence failed: a postcondition breakdown at {@code n}, repaired at the next opportunity.
+     *
+     * @param n             the primitive that occurred and failed
+     * @param scriptFailure the grounding script's failure, or null
+     */
+    void failed(Node n, String scriptFailure) {
+        String why = scriptFailure != null ? "the grounding script of " + say(n) + " failed: " + scriptFailure
+                : "the postcondition of " + say(n) + " is false";
+        failures.add(new Breakdown(BreakdownKind.POSTCONDITION, n, why));
+    }
+
+    /**
+     * Repairs the breakdowns there are now, one after another, until none is left or the repairer gives up
+     * on each; the replies say what broke, why, the goal planned for and the plan, or why it was not repaired.
+     *
+     * @return the replies, in order; empty when nothing broke down
+     */
+    List<Reply> repairAll() {
+        List<Reply> out = new ArrayList<>();
+        for (Breakdown b = next(); b != null; b = next()) {
+            // CETask fails the ancestors of a failed step at once; the engine only once repair gave up, and
+            // the repairer plans over the plans that are not finished: they are open again while it plans.
+            List<Node> failedAbove = new ArrayList<>();
+            for (Node a = b.node().parent(); a != null && !PlanTree.isRoot(a); a = a.parent()) if (tree.isFailed(a)) failedAbove.add(a);
+            if (!failedAbove.isEmpty()) tree.engine().surgery().clearFailure(b.node().parent());
+            RepairAttempt a = repairer.repair(b, tree.topOf(b.node()));
+            if (a instanceof RepairAttempt.NotRepaired) for (Node n : failedAbove) if (!tree.isFailed(n)) tree.engine().setSuccess(n, false);
+            tree.repaired();
+            if (a instanceof RepairAttempt.Repaired r) {
+                givenUp.remove(b.node());
+                out.add(repaired(b, r));
+            } else {
+                RepairAttempt.NotRepaired no = (RepairAttempt.NotRepaired) a;
+                givenUp.computeIfAbsent(b.node(), k -> new EnumMap<>(BreakdownKind.class)).put(b.kind(), no.why());
+                out.add(new Reply.NotRepaired(b.node(), b.kind(), b.detail(), no.why(), no.reason(),
+                        phrasing.sentence("unrepaired@word", b.detail() + "; " + no.reason(), false)));
+            }
+        }
+        return out;
+    }
+
+    private Reply.Repaired repaired(Breakdown b, RepairAttempt.Repaired r) {
         List<String> plan = new ArrayList<>();
         for (GroundAction g : r.plan()) plan.add(g.toString());
         List<String> steps = new ArrayList<>();
-        for (Node n : r.spliced()) steps.add(phrasing.task(n.task(), n.self()));
+        for (Node n : r.spliced()) steps.add(say(n));
         List<String> goalText = new ArrayList<>();
         for (Literal l : r.goal()) goalText.add(l.toString());
-        String goalSaid = String.join(", ", goalText);
-        String text = phrasing.sentence("repaired@word", why + "; to make " + goalSaid + " true I added: "
+        String goal = String.join(", ", goalText);
+        String text = phrasing.sentence("repaired@word", b.detail() + "; to make " + goal + " true I added: "
                 + String.join(", then ", steps), false);
-        return new Reply.Repaired(broken, why, goalSaid, plan, text);
+        return new Reply.Repaired(b.node(), b.kind(), b.detail(), goal, r.candidate().kind(), r.target(), plan, text);
     }
 
-    /** Depth first: a step not started whose predecessors are done, under live parents, with a false precondition. */
-    private Node firstBroken(Node n) {
+    /** The next breakdown: a failed occurrence first, then the goals' trees, the focus's goal first. */
+    private Breakdown next() {
+        while (!failures.isEmpty()) {
+            Breakdown b = failures.poll();
+            if (tree.isFailed(b.node()) && !b.node().isSuperseded() && !gaveUp(b.node(), b.kind())) return b;
+        }
+        List<Node> tops = new ArrayList<>(tree.tops());
+        Node focus = tree.focus();
+        if (focus != null) {
+            Node first = tree.topOf(focus);
+            tops.remove(first);
+            tops.add(0, first);
+        }
+        for (Node top : tops) {
+            if (top.isRepairStep() || tree.isDone(top) || tree.isFailed(top)) continue;
+            Breakdown b = broken(top);
+            if (b != null) return b;
+        }
+        return null;
+    }
+
+    /** Depth first: the first step whose turn has come and that cannot go on, under live parents. */
+    private Breakdown broken(Node n) {
         for (Node c : n.children()) {
-            if (tree.isDone(c) || tree.isFailed(c)) continue;
-            if (!c.occurred() && !tree.isStarted(c) && !tried.contains(c) && !tree.isBlocked(c) && !tree.isOptional(c)
-                    && !tree.isPassed(c) && tree.isLive(n) && tree.engine().precondition(c) == Truth.FALSE) {
-                return c;
+            if (tree.isDone(c) || tree.isFailed(c) || c.isSuperseded()) continue;
+            if (tree.isLive(n) && hasTurn(c)) {
+                if (tree.engine().precondition(c) == Truth.FALSE) {
+                    if (!gaveUp(c, BreakdownKind.PRECONDITION)) {
+                        return new Breakdown(BreakdownKind.PRECONDITION, c, "the precondition of " + say(c) + " is false");
+                    }
+                } else if (inapplicable(c) && !gaveUp(c, BreakdownKind.APPLICABILITY)) {
+                    return new Breakdown(BreakdownKind.APPLICABILITY, c, "no recipe of " + say(c) + " is applicable");
+                }
             }
-            Node below = firstBroken(c);
+            Breakdown below = broken(c);
             if (below != null) return below;
         }
         return null;
     }
+
+    /** Not started, not blocked, not optional, not passed: the walk would enter it now. */
+    private boolean hasTurn(Node c) {
+        return !c.occurred() && !tree.isStarted(c) && !tree.isBlocked(c) && !tree.isOptional(c) && !tree.isPassed(c);
+    }
+
+    /** A task with recipes, not decomposed, every one of them inapplicable (CETask: nothing to choose). */
+    private boolean inapplicable(Node c) {
+        if (c.decomposition() != null || tree.isPrimitive(c) || tree.recipes(c.task()).isEmpty()) return false;
+        for (var r : tree.recipes(c.task())) if (tree.engine().applicable(c, r) != Truth.FALSE) return false;
+        return true;
+    }
+
+    /**
+     * Someone acted, so the world may differ: a breakdown given up for want of a plan is looked at again. One
+     * refused by the bounds (repairs made, nesting) stays refused.
+     */
+    void acted() {
+        givenUp.values().removeIf(m -> {
+            m.values().removeIf(why -> why != RepairAttempt.Why.TOO_MANY_REPAIRS && why != RepairAttempt.Why.TOO_DEEP);
+            return m.isEmpty();
+        });
+    }
+
+    private boolean gaveUp(Node n, BreakdownKind kind) {
+        return givenUp.getOrDefault(n, Map.of()).containsKey(kind);
+    }
+
+    private String say(Node n) { return phrasing.task(n.task(), n.self()); }
 }

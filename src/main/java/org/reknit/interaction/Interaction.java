@@ -66,7 +66,7 @@ public final class Interaction implements AutoCloseable {
             this.tree = new PlanTree(engine);
             this.phrasing = new Phrasing(tree);
             this.status = new StatusTree(tree, phrasing);
-            this.repair = DialogueRepair.forModels(tree, phrasing);
+            this.repair = DialogueRepair.forModels(tree, phrasing, options.repair());
         } catch (RuntimeException e) {
             runtime.close();
             throw e;
@@ -188,6 +188,7 @@ public final class Interaction implements AutoCloseable {
     public Object eval(String js) {
         events.emit(new InteractionEvents.TurnTaken("eval", null));
         Object value = runtime.evalGlobal(js, "eval");
+        if (repair != null) repair.acted();
         tree.tick();
         return value;
     }
@@ -315,6 +316,7 @@ public final class Interaction implements AutoCloseable {
                 String failure = engine.occur(match, true, runScript);
                 if (failure != null) say(new Reply.Warning("The script of " + t.id() + " failed: " + failure));
                 tree.checkAchieved(match);
+                afterOccurrence(match, failure);
                 if (!completed()) say(new Reply.Ok(word("ok@word")));
                 setFocus(match);
                 kind = Turn.Kind.DONE;
@@ -505,14 +507,26 @@ public final class Interaction implements AutoCloseable {
         }
     }
 
-    /** A breakdown the turn led to is repaired; the reply says so. True if the tree changed. */
+    /** The world may have changed; an occurrence that failed is a breakdown for the repair layer. */
+    private void afterOccurrence(Node n, String scriptFailure) {
+        if (repair == null) return;
+        repair.acted();
+        if (tree.isFailed(n)) repair.failed(n, scriptFailure);
+    }
+
+    /** The breakdowns the turn led to are repaired; the replies say so. True if the tree changed. */
     private boolean repairBreakdown() {
         if (repair == null) return false;
-        Reply.Repaired r = repair.repairIfBroken();
-        if (r == null) return false;
-        say(r);
+        Node repairedGoal = null;
+        for (Reply r : repair.repairAll()) {
+            say(r);
+            if (r instanceof Reply.Repaired done) repairedGoal = tree.topOf(done.broken());
+        }
+        if (repairedGoal == null) return false;
         Node focus = tree.focus();
         if (focus != null && !tree.isLive(focus)) updateFocus();
+        // A failure had left no focus (the goal had failed); the repair made it live again.
+        if (tree.focus() == null && tree.isLive(repairedGoal)) setFocus(repairedGoal);
         return true;
     }
 
@@ -535,6 +549,7 @@ public final class Interaction implements AutoCloseable {
         String failure = engine.occur(n, false, true);
         if (failure != null) say(new Reply.Warning("The script of " + n.taskId() + " failed: " + failure));
         tree.checkAchieved(n);
+        afterOccurrence(n, failure);
         if (tree.isDone(n)) say(new Reply.Executed(n, phrasing.sentence("done@word", say(n), false)));
     }
 

@@ -3,15 +3,36 @@ package org.reknit.interaction;
 import java.io.OutputStream;
 import java.time.Duration;
 
+import org.reknit.repair.RepairOptions;
+
 /**
  * How an interaction runs scripts: trusted (they may call Java, as CETask models do) or sandboxed, the time
- * bound of each call (null: the default), and where their {@code print} output goes (null: standard output).
+ * bound of each call (null: the default), and where their {@code print} output goes (null: standard output);
+ * and how it repairs breakdowns, with the same options and bounds as an autonomous run (repairs per
+ * interaction, nesting, the planner's bounds).
  *
  * @param trustScripts  true lets scripts use Java; false keeps them sandboxed
  * @param scriptTimeout the time bound of one script call, null for the default
  * @param scriptOutput  where scripts print, null for standard output
+ * @param repair        repair switched on or off, and its bounds
  */
-public record InteractionOptions(boolean trustScripts, Duration scriptTimeout, OutputStream scriptOutput) {
+public record InteractionOptions(boolean trustScripts, Duration scriptTimeout, OutputStream scriptOutput, RepairOptions repair) {
+    /**
+     * Scripts as given, repair with its defaults.
+     *
+     * @param trustScripts  true lets scripts use Java; false keeps them sandboxed
+     * @param scriptTimeout the time bound of one script call, null for the default
+     * @param scriptOutput  where scripts print, null for standard output
+     */
+    public InteractionOptions(boolean trustScripts, Duration scriptTimeout, OutputStream scriptOutput) {
+        this(trustScripts, scriptTimeout, scriptOutput, RepairOptions.defaults());
+    }
+
+    /** Null repair options are the defaults. */
+    public InteractionOptions {
+        if (repair == null) repair = RepairOptions.defaults();
+    }
+
     /** @return sandboxed scripts, the default time bound, output to standard output */
     public static InteractionOptions sandboxed() { return new InteractionOptions(false, null, null); }
 
@@ -22,5 +43,11 @@ public record InteractionOptions(boolean trustScripts, Duration scriptTimeout, O
      * @param out where scripts print
      * @return these options with that output
      */
-    public InteractionOptions withScriptOutput(OutputStream out) { return new InteractionOptions(trustScripts, scriptTimeout, out); }
+    public InteractionOptions withScriptOutput(OutputStream out) { return new InteractionOptions(trustScripts, scriptTimeout, out, repair); }
+
+    /**
+     * @param options how breakdowns are repaired (on or off, maxRepairs, maxNesting, the planner's bounds)
+     * @return these options with that repair
+     */
+    public InteractionOptions withRepair(RepairOptions options) { return new InteractionOptions(trustScripts, scriptTimeout, scriptOutput, options); }
 }

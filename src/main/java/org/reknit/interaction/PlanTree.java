@@ -132,7 +132,8 @@ final class PlanTree {
 
     // ------------------------------------------------------------------ predicates
 
-    boolean isPrimitive(Node n) { return isPrimitive(n.task()); }
+    /** A primitive whose failed occurrence a repair replaced by a plan has that plan as its steps: not primitive now. */
+    boolean isPrimitive(Node n) { return isPrimitive(n.task()) && n.decomposition() == null; }
 
     boolean isPrimitive(TaskClass t) {
         if (Boolean.FALSE.equals(properties.flag(t.id() + "@primitive"))) return false;
@@ -140,7 +141,7 @@ final class PlanTree {
         return engine.models().recipesFor(t.ref()).isEmpty() && properties.get(t.id() + "@decomposition") == null;
     }
 
-    boolean isDecomposed(Node n) { return !isPrimitive(n) && n.decomposition() != null; }
+    boolean isDecomposed(Node n) { return n.decomposition() != null; }
 
     /** CETask's success slot: true, false, or null while undecided. */
     static Boolean success(Node n) {
@@ -159,18 +160,16 @@ final class PlanTree {
 
     boolean isComplete(Node n) {
         if (!isDecomposed(n)) return false;
-        if (failedRecipes.getOrDefault(n, Set.of()).contains(n.decomposition().recipe())) return true;
+        Recipe mine = n.decomposition().recipe();
+        if (mine != null && failedRecipes.getOrDefault(n, Set.of()).contains(mine)) return true;
         for (Node step : n.children()) {
-            if (!isDone(step) && !step.isOptionalStep()) return false;
+            if (!isDone(step) && !step.isOptionalStep() && !step.isSuperseded()) return false;
         }
         return true;
     }
 
-    boolean isStarted(Node n) {
-        if (n.occurred()) return true;
-        for (Node c : n.children()) if (isStarted(c)) return true;
-        return false;
-    }
+    /** It or a step below that counts occurred, or a repair resumed it (superseded steps do not count). */
+    boolean isStarted(Node n) { return n.isStarted(); }
 
     boolean isLive(Node n) {
         Boolean cached = live.get(n);
@@ -183,7 +182,7 @@ final class PlanTree {
 
     private boolean isLivePlan(Node n) {
         if (isRoot(n)) return true;
-        return success(n) == null && isLiveAchieved(n)
+        return !n.isSuperseded() && success(n) == null && isLiveAchieved(n)
                 && !(sufficient(n) && achieved(n) == Truth.TRUE)
                 && isLivePlan(n.parent());
     }
@@ -231,7 +230,7 @@ final class PlanTree {
         for (Node p : n.predecessors()) {
             if (!n.isRepeatCopy() && p.isOptionalStep() && isOptional(p)) {
                 if (!isRequiredDone(p)) return false;
-            } else if (!isDone(p)) {
+            } else if (!isDone(p) && !p.isSuperseded()) {
                 return false;
             }
         }
@@ -239,7 +238,7 @@ final class PlanTree {
     }
 
     private boolean isExhausted(Node n) {
-        if (success(n) != null || isMoot(n) || !isRequiredDone(n)
+        if (n.isSuperseded() || success(n) != null || isMoot(n) || !isRequiredDone(n)
                 || (!isStarted(n) && engine.precondition(n) == Truth.FALSE)) return true;
         if (isPrimitive(n)) return !isLive(n);
         if (isDecomposed(n)) {
@@ -299,6 +298,12 @@ final class PlanTree {
             out.add(r);
         }
         return out;
+    }
+
+    /** After a repair: verdicts it took back are forgotten here too (a failed recipe the plan resumes is live again). */
+    void repaired() {
+        failedRecipes.keySet().removeIf(n -> !isFailed(n));
+        tick();
     }
 
     Boolean authorized(Recipe r) { return r.id() == null ? null : properties.flag(r.id() + "@authorized"); }
@@ -422,7 +427,9 @@ final class PlanTree {
             if (isStarted(p) && isExhausted(p)) {
                 Boolean success = judge(p);
                 if (p.decomposition() != null && (Boolean.FALSE.equals(success) || (success == null && hasFailedChild(p)))) {
-                    failedRecipes.computeIfAbsent(p, k -> new HashSet<>()).add(p.decomposition().recipe());
+                    // A repair's plan under a primitive has no recipe to count as failed.
+                    Recipe r = p.decomposition().recipe();
+                    if (r != null) failedRecipes.computeIfAbsent(p, k -> new HashSet<>()).add(r);
                     engine.setSuccess(p, false);
                 }
                 live.clear();

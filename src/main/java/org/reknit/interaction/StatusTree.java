@@ -49,6 +49,7 @@ final class StatusTree {
         else if (tree.isSucceeded(n)) out.append(" -succeeded");
         else if (tree.isFailed(n)) out.append(" -failed");
         else if (tree.isDone(n)) out.append(" -done");
+        else if (n.isSuperseded()) out.append(" -superseded");
         if (n.isRepairStep()) out.append(" -repair").append(n.repairNumber());
         if (n == focus) out.append(" <-focus");
         out.append('\n');

@@ -39,9 +39,10 @@ final class CandidateCollector {
     List<Candidate> collect(Node goal, Breakdown breakdown) {
         Walk w = new Walk(breakdown);
         for (Node n = breakdown.node(); n != null; n = n.parent()) w.upFromBroken.put(n, w.upFromBroken.size());
-        // The goal's siblings on the agenda are repair steps spliced before it (for its own precondition).
+        // The goal's siblings on the agenda that are repair steps were spliced before a goal (for its own
+        // precondition); other goals beside it (a dialogue's) are not this breakdown's.
         if (goal.parent() == null) visit(goal, w);
-        else for (Node top : goal.parent().children()) visit(top, w);
+        else for (Node top : goal.parent().children()) if (top == goal || top.isRepairStep()) visit(top, w);
         w.out.sort(Comparator.comparingInt(Candidate::distance)
                 .thenComparing(c -> !c.broken())
                 .thenComparingInt(Candidate::kindRank)

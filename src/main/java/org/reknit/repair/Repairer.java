@@ -73,6 +73,14 @@ public final class Repairer {
 
     /** Tries to repair; on success the tree holds the plan and the engine can go on stepping. */
     public RepairAttempt repair(Breakdown b) {
+        return repair(b, engine.goal());
+    }
+
+    /**
+     * As {@link #repair(Breakdown)}, for a breakdown under {@code goal}, one of several top-level goals (a
+     * dialogue holds several): the candidates come from that goal and the repair steps spliced before it.
+     */
+    public RepairAttempt repair(Breakdown b, Node goal) {
         long start = System.nanoTime();
         int number = attempts.size() + 1;
         Node broken = b.node();
@@ -93,7 +101,7 @@ public final class Repairer {
         WorldSnapshot snapshot = reader.read();
         List<GroundAtom> state = List.copyOf(snapshot.state().atoms());
         events.emit(new RepairEvents.StateRead(number, state, snapshot.micros(), snapshot.problems()));
-        List<Candidate> candidates = collector.collect(engine.goal(), b);
+        List<Candidate> candidates = collector.collect(goal, b);
         events.emit(new RepairEvents.CandidatesListed(number, candidates.stream().map(c -> new RepairEvents.CandidateInfo(
                 c.kind(), c.task().id(), c.where(), c.condition().toString(), c.distance(), c.broken())).toList()));
         PlanningProblem base = problem(snapshot);
@@ -120,7 +128,7 @@ public final class Repairer {
         List<PlannedStep> steps = steps(chosen.result().plan(), snapshot);
         Splicer.Result r;
         try {
-            r = splicer.splice(engine.goal(), broken, chosen.candidate(), steps, number, nesting + 1);
+            r = splicer.splice(goal, broken, chosen.candidate(), steps, number, nesting + 1);
         } catch (Splicer.SpliceRefused e) {
             return fail(number, b, state, Why.SPLICE_REFUSED, "the plan for the " + chosen.candidate().kind().label() + " of " + chosen.candidate().where()
                     + " could not be spliced: " + e.getMessage(), calls, candidates.size(), start);
