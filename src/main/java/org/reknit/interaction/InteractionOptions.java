@@ -28,7 +28,14 @@ public record InteractionOptions(boolean trustScripts, Duration scriptTimeout, O
         this(trustScripts, scriptTimeout, scriptOutput, RepairOptions.defaults());
     }
 
-    /** Null repair options are the defaults. */
+    /**
+     * Null repair options are the defaults.
+     *
+     * @param trustScripts  true lets scripts use Java; false keeps them sandboxed
+     * @param scriptTimeout the time bound of one script call, null for the default
+     * @param scriptOutput  where scripts print, null for standard output
+     * @param repair        repair switched on or off, and its bounds; null for the defaults
+     */
     public InteractionOptions {
         if (repair == null) repair = RepairOptions.defaults();
     }
