@@ -140,6 +140,29 @@ final class GroundTask {
         return new GroundTask(List.copyOf(atoms), initial, List.copyOf(operators), reached, deletable);
     }
 
+    private SuccessorIndex successorIndex;
+
+    /** The applicability index of this task's actions, built on first use and kept with the task. */
+    synchronized SuccessorIndex successorIndex() {
+        if (successorIndex == null) successorIndex = new SuccessorIndex(this);
+        return successorIndex;
+    }
+
+    /**
+     * The ids of the goal's ground positive fluent literals (the others are left out), or null when one of
+     * them names a fluent that can never be true.
+     */
+    int[] positiveGroundFluents(List<Literal> goal, Vocabulary vocabulary) {
+        List<Integer> ids = new ArrayList<>();
+        for (Literal l : goal) {
+            if (!l.positive() || !vocabulary.isFluent(l.atom().indicator()) || !isGround(l.atom())) continue;
+            int id = id(PrologTerms.key(PrologTerms.atom(groundGoalAtom(l.atom()))));
+            if (id < 0) return null;
+            ids.add(id);
+        }
+        return ids.stream().mapToInt(Integer::intValue).toArray();
+    }
+
     /** A goal of ground fluent literals only, as ids (the Java fast path of the goal test); null otherwise. */
     record FluentGoal(int[] pos, int[] neg) { }
 

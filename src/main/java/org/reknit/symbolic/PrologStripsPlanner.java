@@ -20,7 +20,7 @@ import java.util.concurrent.TimeUnit;
 import org.reknit.symbolic.PlanResult.Status;
 
 /**
- * Forward breadth-first STRIPS planner written in Prolog ({@code strips-bfs.pl}) on tuProlog, with its hot
+ * Forward breadth-first STRIPS planner written in Prolog ({@code strips-search.pl}) on tuProlog, with its hot
  * loops in {@link StripsSearchLibrary}. Returns a shortest plan, deterministically: operators in problem
  * order, parameters in object order. Before searching it drops operators irrelevant to the goal, grounds
  * the rest and answers NO_PLAN at once when the goal is unreachable under the delete relaxation. Every plan
@@ -30,7 +30,7 @@ import org.reknit.symbolic.PlanResult.Status;
  * serialised; use one instance per thread for parallel planning.
  */
 public final class PrologStripsPlanner implements Planner {
-    static final String THEORY_RESOURCE = "strips-bfs.pl";
+    static final String THEORY_RESOURCE = "strips-search.pl";
 
     private Prolog engine;
     private final StripsSearchLibrary library = new StripsSearchLibrary();
@@ -38,7 +38,13 @@ public final class PrologStripsPlanner implements Planner {
     private long searchId;
     private long haltable = -1;
 
+    /** A breadth-first planner (the default search). */
     public PrologStripsPlanner() {
+        this(SearchStrategy.BREADTH_FIRST);
+    }
+
+    public PrologStripsPlanner(SearchStrategy strategy) {
+        library.strategy(java.util.Objects.requireNonNull(strategy, "strategy"));
         engine = freshEngine();
     }
 
@@ -122,7 +128,8 @@ public final class PrologStripsPlanner implements Planner {
         install(preconditionClauses, task, () -> ProblemTheory.derivedPreconditions(vocabulary, task));
         install(goalClauses, null, () -> ProblemTheory.goal(problem.goal(), vocabulary, task));
         long deadline = start + TimeUnit.MILLISECONDS.toNanos(bounds.timeoutMillis());
-        library.begin(task, task.fluentGoal(problem.goal(), vocabulary), bounds.maxStates());
+        library.begin(task, task.fluentGoal(problem.goal(), vocabulary), task.positiveGroundFluents(problem.goal(), vocabulary),
+                bounds);
         long id = ++searchId;
         synchronized (haltLock) {
             haltable = id;
@@ -139,7 +146,7 @@ public final class PrologStripsPlanner implements Planner {
             Var result = new Var("Result");
             SolveInfo info;
             try {
-                info = engine.solve(new Struct("plan_bfs", new Int(bounds.maxPlanLength()), result));
+                info = engine.solve(new Struct("plan", new Int(bounds.maxPlanLength()), result));
             } catch (StackOverflowError e) {
                 engine = freshEngine(); // what the overflow left half-done is not worth trusting
                 throw new IllegalArgumentException("the rules nest terms or calls deeper than the stack allows");

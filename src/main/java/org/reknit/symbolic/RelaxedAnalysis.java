@@ -49,13 +49,10 @@ final class RelaxedAnalysis {
      * ignored, and any atom never reachable is left to {@link #unreachableGoal}).
      */
     int planLengthLowerBound(List<Literal> goal, Vocabulary vocabulary) {
+        int[] fluents = task.positiveGroundFluents(goal, vocabulary);
+        if (fluents == null) return 0;
         List<Integer> targets = new ArrayList<>();
-        for (Literal l : goal) {
-            if (!l.positive() || !vocabulary.isFluent(l.atom().indicator()) || !GroundTask.isGround(l.atom())) continue;
-            int id = task.id(PrologTerms.key(PrologTerms.atom(GroundTask.groundGoalAtom(l.atom()))));
-            if (id < 0) return 0;
-            if (!task.initial().get(id)) targets.add(id);
-        }
+        for (int id : fluents) if (!task.initial().get(id)) targets.add(id);
         if (targets.isEmpty()) return 0;
         int[] level = relaxedLevels();
         int hMax = 0;
