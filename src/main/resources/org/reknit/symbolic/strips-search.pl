@@ -115,6 +115,8 @@ step(layer(prolog), S, _, Outcome) :- !, rk_applicable(S, N), range(actions(S), 
 step(actions(S), K, _, Outcome) :- !, rk_action(S, K, A), try_one(A, S, Outcome).
 step(goals, S, _, Outcome) :- !, judge(S, Outcome).
 step(astar(E), _, _, Outcome) :- !, rk_pop(P), popped(P, E, Outcome).
+step(pushes(S), K, _, Outcome) :- rk_action(S, K, A), push_one(A, S, Outcome).
+
 push_one(A, S, Outcome) :- admissible(A, S, I), !, rk_push(S, I, R), pushed(R, Outcome).
 push_one(_, _, open).
 
@@ -148,6 +150,7 @@ popped(length_limit, _, length_limit) :- !.
 popped(S, _, found(S)) :- goal(S), !.
 popped(S, java, Outcome) :- !, rk_expand_astar(S, R), pushed(R, Outcome).
 popped(S, prolog, Outcome) :- rk_applicable(S, N), range(pushes(S), 0, N, Outcome).
+
 
 push_one(A, S, Outcome) :- admissible(A, S, I), !, rk_push(S, I, R), pushed(R, Outcome).
 push_one(_, _, open).

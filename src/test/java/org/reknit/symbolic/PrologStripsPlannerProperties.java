@@ -15,6 +15,7 @@ import org.reknit.symbolic.PlanResult.Status;
 class PrologStripsPlannerProperties {
     private static final PlannerBounds ROOMY = new PlannerBounds(30, 1_000_000, 60_000);
     private final PrologStripsPlanner planner = new PrologStripsPlanner();
+    private final PrologStripsPlanner astar = new PrologStripsPlanner(SearchStrategy.ASTAR_HMAX);
 
     @Provide
     Arbitrary<Long> seeds() {
@@ -47,6 +48,45 @@ class PrologStripsPlannerProperties {
             assertEquals(reference.shortest(), result.plan().size(), context);
         } else {
             assertEquals(Status.NO_PLAN, result.status(), context);
+        }
+    }
+
+    @Property(tries = 150)
+    void astarPlansValidateAndAreShortestAndNoPlanIsTrue(@ForAll("seeds") long seed) {
+        for (PlanningProblem problem : java.util.List.of(RandomProblems.generate(seed), RandomProblems.generateWithRules(seed))) {
+            BreadthFirstReference.Answer reference = BreadthFirstReference.solve(problem, 100_000);
+            PlanResult result = astar.plan(problem, ROOMY);
+            String context = "seed " + seed + ": " + result + " reference " + reference;
+            if (reference.solvable()) {
+                assertEquals(Status.FOUND, result.status(), context);
+                assertTrue(PlanValidator.validate(problem, result.plan()).ok(), context);
+                assertEquals(reference.shortest(), result.plan().size(), context);
+            } else {
+                assertEquals(Status.NO_PLAN, result.status(), context);
+            }
+        }
+    }
+
+    @Property(tries = 100)
+    void astarBoundsAreNeverReportedAsNoPlan(@ForAll("seeds") long seed) {
+        PlanningProblem problem = RandomProblems.generate(seed);
+        BreadthFirstReference.Answer reference = BreadthFirstReference.solve(problem, 100_000);
+        PlanResult byLength = astar.plan(problem, new PlannerBounds(2, 1_000_000, 60_000));
+        String context = "seed " + seed + ": " + byLength + " reference " + reference;
+        switch (byLength.status()) {
+            case FOUND -> assertEquals(reference.shortest(), byLength.plan().size(), context);
+            case NO_PLAN -> assertFalse(reference.solvable(), context);
+            case LIMIT_LENGTH -> assertTrue(!reference.solvable() || reference.shortest() > 2, context);
+            default -> throw new AssertionError("unexpected " + context);
+        }
+        PlanResult byStates = astar.plan(problem, new PlannerBounds(30, 3, 60_000));
+        context = "seed " + seed + ": " + byStates + " reference " + reference;
+        assertTrue(byStates.statesGenerated() <= 3, context);
+        switch (byStates.status()) {
+            case FOUND -> assertEquals(reference.shortest(), byStates.plan().size(), context);
+            case NO_PLAN -> assertFalse(reference.solvable(), context);
+            case LIMIT_STATES -> assertTrue(reference.reachableStates() > 3 || !reference.solvable(), context);
+            default -> throw new AssertionError("unexpected " + context);
         }
     }
 
