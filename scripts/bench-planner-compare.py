@@ -87,10 +87,10 @@ class Ours:
         f = self.proc.stdout.readline().rstrip("\n").split("\t")
         if len(f) < 8:
             return {"error": "planner server stopped"}
-        status, length, states, median_us = f[2], int(f[3]), int(f[4]), int(f[5])
+        status, length, states, median_us, search_us = f[2], int(f[3]), int(f[4]), int(f[5]), int(f[8])
         if status != "FOUND":
             return {"error": status}
-        return {"search_ms": median_us / 1000, "length": length, "states": states}
+        return {"search_ms": search_us / 1000, "call_ms": median_us / 1000, "length": length, "states": states}
 
     def close(self):
         self.proc.stdin.close()
@@ -101,8 +101,11 @@ def median_of(samples):
     good = [s for s in samples if "error" not in s]
     if not good:
         return samples[0]
-    return {"search_ms": statistics.median(s["search_ms"] for s in good), "length": good[0]["length"],
-            "states": good[0]["states"], "rounds": len(good)}
+    out = {"search_ms": statistics.median(s["search_ms"] for s in good), "length": good[0]["length"],
+           "states": good[0]["states"], "rounds": len(good)}
+    if "call_ms" in good[0]:
+        out["call_ms"] = statistics.median(s["call_ms"] for s in good)
+    return out
 
 
 def fmt_ms(r):
@@ -150,8 +153,8 @@ def main():
     ours.close()
 
     print("| problem | length | states: ours BFS / pyperplan bfs (expanded) / FD blind (generated) "
-          "| ms search: ours BFS / pyperplan bfs / FD blind | ours/pyperplan | ours/FD "
-          "| A* h_max states: ours / FD | ms: ours A* / pyperplan astar hmax / FD astar(hmax) "
+          "| ms search: ours BFS (whole plan() call) / pyperplan bfs / FD blind | ours/pyperplan | ours/FD "
+          "| A* h_max states: ours / FD | ms: ours A* (whole call) / pyperplan astar hmax / FD astar(hmax) "
           "| ours A*/pyperplan A* | ours A*/FD A* | rounds |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     disagreements = 0
@@ -167,7 +170,12 @@ def main():
             return "-" if r is None else (r["error"] if "error" in r else str(r["states"]))
 
         def ms(key):
-            return "-" if key not in m else fmt_ms(m[key])
+            if key not in m:
+                return "-"
+            r = m[key]
+            whole = f" ({r['call_ms']:.2f})" if "call_ms" in r and r["call_ms"] < 100 else (
+                f" ({r['call_ms']:.0f})" if "call_ms" in r else "")
+            return fmt_ms(r) + whole
 
         def rat(a, b):
             return "-" if a not in m or b not in m else ratio(m[a], m[b])

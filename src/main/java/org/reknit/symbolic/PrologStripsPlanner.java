@@ -104,6 +104,7 @@ public final class PrologStripsPlanner implements Planner {
     @Override
     public synchronized PlanResult plan(PlanningProblem problem, PlannerBounds bounds) {
         long start = System.nanoTime();
+        lastSearchNanos = 0;
         PlanningWorld world = this.world;
         if (world == null || !world.isWorldOf(problem)) {
             world = PlanningWorld.of(problem); // checks the world; throws before anything is kept
@@ -145,8 +146,10 @@ public final class PrologStripsPlanner implements Planner {
         try {
             Var result = new Var("Result");
             SolveInfo info;
+            long searchStart = System.nanoTime();
             try {
                 info = engine.solve(new Struct("plan", new Int(bounds.maxPlanLength()), result));
+                lastSearchNanos = System.nanoTime() - searchStart;
             } catch (StackOverflowError e) {
                 engine = freshEngine(); // what the overflow left half-done is not worth trusting
                 throw new IllegalArgumentException("the rules nest terms or calls deeper than the stack allows");
@@ -273,6 +276,16 @@ public final class PrologStripsPlanner implements Planner {
 
     private static long micros(long startNanos) {
         return (System.nanoTime() - startNanos) / 1_000;
+    }
+
+    private long lastSearchNanos;
+
+    /**
+     * How long the last call's search took (the Prolog solve: expansion, goal tests, bounds), without the
+     * checks, grounding and validation around it; what benchmarks compare with other planners' search time.
+     */
+    public synchronized long lastSearchNanos() {
+        return lastSearchNanos;
     }
 
     /** The engine (for {@link PrologAudit}). */

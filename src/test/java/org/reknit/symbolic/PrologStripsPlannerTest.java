@@ -206,7 +206,7 @@ class PrologStripsPlannerTest {
 
     @Test
     void timeBoundIsReportedAsALimit() {
-        PlanResult r = planner.plan(Problems.blocks(8), new PlannerBounds(40, 10_000_000, 150));
+        PlanResult r = planner.plan(Problems.doors(13), new PlannerBounds(40, 10_000_000, 150));
         assertEquals(Status.LIMIT_TIME, r.status(), r.toString());
     }
 

@@ -127,7 +127,8 @@ public final class PlannerBenchmark {
 
     /**
      * Reads lines {@code PROBLEM STRATEGY MAX_RUNS BUDGET_MS} on standard input and answers each with one TSV
-     * line: {@code problem strategy status length states median_us min_us runs}, warm (one call first, not
+     * line: {@code problem strategy status length states median_us min_us runs search_median_us}
+     * (search: {@link PrologStripsPlanner#lastSearchNanos()}), warm (one call first, not
      * timed). scripts/bench-planner-compare.py drives it, so that Reknit and the external planners take
      * turns on each problem at the same load.
      */
@@ -150,15 +151,18 @@ public final class PlannerBenchmark {
             long budget = System.nanoTime() + Long.parseLong(f[3]) * 1_000_000L;
             PlanResult last = planner.plan(p, BOUNDS);
             List<Long> times = new ArrayList<>();
+            List<Long> searches = new ArrayList<>();
             while (times.size() < maxRuns && (times.isEmpty() || System.nanoTime() < budget)) {
                 long t0 = System.nanoTime();
                 last = planner.plan(p, BOUNDS);
                 times.add((System.nanoTime() - t0) / 1_000);
+                searches.add(planner.lastSearchNanos() / 1_000);
             }
             long[] sorted = times.stream().mapToLong(Long::longValue).sorted().toArray();
-            System.out.printf(Locale.ROOT, "%s\t%s\t%s\t%d\t%d\t%d\t%d\t%d%n", f[0], strategy, last.status(),
+            long[] search = searches.stream().mapToLong(Long::longValue).sorted().toArray();
+            System.out.printf(Locale.ROOT, "%s\t%s\t%s\t%d\t%d\t%d\t%d\t%d\t%d%n", f[0], strategy, last.status(),
                     last.found() ? last.plan().size() : -1, last.statesGenerated(), sorted[sorted.length / 2], sorted[0],
-                    sorted.length);
+                    sorted.length, search[search.length / 2]);
             System.out.flush();
         }
     }
@@ -202,27 +206,37 @@ public final class PlannerBenchmark {
     }
 
     /**
-     * The cost per generated state as the search grows: doorsN has 3^N states (each door locked, closed or
-     * open), all generated before the goal (every door open) is met. Median of {@code runs} warm calls.
+     * The cost per generated state as the search grows, breadth-first: doorsN has 3^N states (each door
+     * locked, closed or open), all generated before the goal (every door open) is met, so N = 4..13 spans 81
+     * to 1.6 million states; then the other families at their benchmark sizes. Median of {@code runs} warm
+     * calls up to 10^5 states, one call above (after one untimed call each).
      */
     private static void scale(int runs) {
         PrologStripsPlanner planner = new PrologStripsPlanner();
-        PlannerBounds bounds = new PlannerBounds(30, 2_000_000, 600_000);
         System.out.println("problem\tstatus\tlength\tstates\tmedian_ms\tus_per_state\truns");
-        for (int n = 4; n <= 10; n++) {
-            PlanningProblem p = Problems.doors(n);
-            PlanResult last = planner.plan(p, bounds);
+        List<String> names = new ArrayList<>();
+        for (int n = 4; n <= 13; n++) names.add("doors" + n);
+        for (String name : List.of("blocks6", "blocks8", "blocks9", "blocks10", "gripper6", "gripper8", "gripper10",
+                "gripper12", "ferry5x4", "ferry6x5", "ferry6x6", "ferry7x6", "logistics2x2", "logistics3x3",
+                "logistics3x4", "logistics4x4")) {
+            names.add(name);
+        }
+        for (String name : names) {
+            PlanningProblem p = byName(name);
+            PlanResult last = planner.plan(p, BOUNDS);
+            int n = last.statesGenerated() > 100_000 ? 1 : runs;
             List<Long> times = new ArrayList<>();
-            for (int i = 0; i < runs; i++) {
+            for (int i = 0; i < n; i++) {
                 long t0 = System.nanoTime();
-                last = planner.plan(p, bounds);
+                last = planner.plan(p, BOUNDS);
                 times.add((System.nanoTime() - t0) / 1_000);
             }
             long[] sorted = times.stream().mapToLong(Long::longValue).sorted().toArray();
             long median = sorted[sorted.length / 2];
-            System.out.printf(Locale.ROOT, "doors%d\t%s\t%d\t%d\t%.1f\t%.1f\t%d%n", n, last.status(),
+            System.out.printf(Locale.ROOT, "%s\t%s\t%d\t%d\t%.1f\t%.2f\t%d%n", name, last.status(),
                     last.found() ? last.plan().size() : -1, last.statesGenerated(), median / 1e3,
                     (double) median / last.statesGenerated(), sorted.length);
+            System.out.flush();
         }
     }
 
