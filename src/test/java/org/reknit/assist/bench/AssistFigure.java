@@ -21,7 +21,7 @@ import org.reknit.experiment.Wilson;
  * Usage: AssistFigure STUDY_TRIALS_CSV OUT_DIR EVALUATION_AGGREGATES_CSV...
  */
 public final class AssistFigure {
-    private static final String NOTE_FORMAT = "bars: 95 %% Wilson intervals; %s";
+    private static final String NOTE_FORMAT = "95 %% Wilson intervals; %s";
     private static final String X = "level p of the hand-written twins";
 
     /** Counts of one shape in the study: breakdowns, and how many the assistant's twins repaired or saw through. */
@@ -75,10 +75,10 @@ public final class AssistFigure {
         List<String> parts = new ArrayList<>();
         for (Map.Entry<String, StudyCounts> e : study.entrySet()) {
             List<Level> levels = evaluation.getOrDefault(e.getKey(), List.of());
-            parts.add(String.format(Locale.ROOT, "%s: %d breakdowns (assistant), %s per level", e.getKey(), e.getValue().breakdowns(),
+            parts.add(String.format(Locale.ROOT, "%s %d/%s", e.getKey(), e.getValue().breakdowns(),
                     levels.isEmpty() ? "-" : String.valueOf(levels.get(0).breakdowns())));
         }
-        return String.join("; ", parts);
+        return "breakdowns (assistant/by hand per level): " + String.join(", ", parts);
     }
 
     /** The study's paired trials: only those that broke down and ran without error in both arms. */
