@@ -144,7 +144,7 @@ final class GroundTask {
 
     /** The applicability index of this task's actions, built on first use and kept with the task. */
     synchronized SuccessorIndex successorIndex() {
-        if (successorIndex == null) successorIndex = new SuccessorIndex(this);
+        if (successorIndex == null) successorIndex = new SuccessorIndex(operators(), atoms().size());
         return successorIndex;
     }
 

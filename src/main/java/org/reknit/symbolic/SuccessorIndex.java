@@ -15,9 +15,8 @@ final class SuccessorIndex {
     private final int[][] byPivot;
     private final int[] always;
 
-    SuccessorIndex(GroundTask task) {
-        List<GroundOperator> list = task.operators();
-        int fluents = task.atoms().size();
+    /** The index of a ground task's actions over its {@code fluents} atoms (GroundTask keeps one). */
+    SuccessorIndex(List<GroundOperator> list, int fluents) {
         ops = list.toArray(new GroundOperator[0]);
         int[] needed = new int[fluents];
         for (GroundOperator op : ops) for (int p : op.pos()) needed[p]++;
