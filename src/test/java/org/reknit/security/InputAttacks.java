@@ -131,8 +131,8 @@ final class InputAttacks {
         }
         out.add(validating("200,001 tasks", HEAD + ROOT + many(200_001, i -> "<task id=\"t" + i + "\"/>") + "</taskModel>"));
         out.add(validating("10,001 objects", world(many(10_001, i -> "<s:object name=\"o" + i + "\" type=\"T\" value=\"1\"/>"))));
-        out.add(validating("1,001 fluents", world("<s:object name=\"o\" type=\"T\" value=\"1\"/>"
-                + many(1_001, i -> "<s:fluent atom=\"f" + i + "(X:T)\" probe=\"true\"/>"))));
+        out.add(validating("100,001 fluents", world("<s:object name=\"o\" type=\"T\" value=\"1\"/>"
+                + many(100_001, i -> "<s:fluent atom=\"f" + i + "(X:T)\" probe=\"true\"/>"))));
         out.add(validating("a file of 10 MB and one byte", HEAD + ROOT + "<!--" + " ".repeat(10 * 1024 * 1024) + "--></taskModel>"));
         return out;
     }

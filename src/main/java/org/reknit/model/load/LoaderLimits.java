@@ -5,7 +5,7 @@ package org.reknit.model.load;
  * processor while it is read. Each bound, when passed, is a located error that names it (docs/SECURITY.md
  * lists them). The defaults are far above what real models use: the Disco corpus's largest file has 79
  * tasks, its longest name 49 characters, its most attributes on one element 6; the evaluation's largest
- * synthetic model has 19,531 tasks in 6.3 MB.
+ * synthetic model (2x5x6) has 19,531 tasks and 15,636 fluents in 6.3 MB.
  *
  * @param maxFileBytes             bytes of one file, counted on what is read (a file that reports a smaller
  *                                 size than it gives is still cut off here)
@@ -22,7 +22,7 @@ package org.reknit.model.load;
 public record LoaderLimits(long maxFileBytes, int maxDepth, int maxAttributes, int maxNamespaceDeclarations,
                            int maxNameLength, int maxTasks, int maxObjects, int maxFluents) {
     public static final LoaderLimits DEFAULT = new LoaderLimits(10L * 1024 * 1024, 200, 64, 1_000, 256,
-            200_000, 10_000, 1_000);
+            200_000, 10_000, 100_000);
 
     public LoaderLimits {
         if (maxFileBytes < 1 || maxDepth < 1 || maxAttributes < 1 || maxNamespaceDeclarations < 0 || maxNameLength < 1
