@@ -21,7 +21,7 @@ import org.graalvm.polyglot.PolyglotException;
  * compared with the run's deadline. When either is spent, the running call is stopped and {@link #spent()}
  * says which, for good.
  */
-final class Watchdog implements AutoCloseable {
+final class Watchdog implements AutoCloseable, WatchdogThread.Watched {
     private static final long IDLE = 0;
     private static final long INTERRUPTING = -1;
     private static final Duration INTERRUPT_PATIENCE = Duration.ofSeconds(5);
@@ -55,8 +55,8 @@ final class Watchdog implements AutoCloseable {
         WatchdogThread.open(this);
     }
 
-    /** How often this watchdog wants to be ticked. */
-    long tickMillis() {
+    @Override
+    public long tickMillis() {
         return tickMillis;
     }
 
@@ -103,8 +103,8 @@ final class Watchdog implements AutoCloseable {
         return false;
     }
 
-    /** One tick, from the watchdog thread. */
-    void tick(long now) {
+    @Override
+    public void tick(long now) {
         if (closed) return;
         long ticket = running.getAcquire();
         if (ticket > 0) {

@@ -20,7 +20,7 @@ final class WatchdogThread {
     static final String NAME = "reknit-script-watchdog";
     static final long LINGER_MILLIS = 1_000;
 
-    private static final Set<Watchdog> OPEN = ConcurrentHashMap.newKeySet();
+    private static final Set<Watched> OPEN = ConcurrentHashMap.newKeySet();
     private static final Object LOCK = new Object();
     /** Guarded by LOCK. */
     private static Thread thread;
@@ -32,10 +32,19 @@ final class WatchdogThread {
                 return t;
             });
 
+    /** What the thread ticks: a {@link Watchdog}. */
+    interface Watched {
+        /** How often it wants to be ticked. */
+        long tickMillis();
+
+        /** One tick, at {@code now} ({@link System#nanoTime()}), on the watchdog thread. */
+        void tick(long now);
+    }
+
     private WatchdogThread() {
     }
 
-    static void open(Watchdog watchdog) {
+    static void open(Watched watchdog) {
         OPEN.add(watchdog);
         synchronized (LOCK) {
             if (thread == null) {
@@ -48,7 +57,7 @@ final class WatchdogThread {
         }
     }
 
-    static void close(Watchdog watchdog) {
+    static void close(Watched watchdog) {
         OPEN.remove(watchdog);
     }
 
@@ -61,7 +70,7 @@ final class WatchdogThread {
         long idleSince = 0;
         while (true) {
             long tickMillis = Long.MAX_VALUE;
-            for (Watchdog w : OPEN) tickMillis = Math.min(tickMillis, w.tickMillis());
+            for (Watched w : OPEN) tickMillis = Math.min(tickMillis, w.tickMillis());
             if (tickMillis == Long.MAX_VALUE) {
                 long now = System.nanoTime();
                 if (idleSince == 0) idleSince = now;
@@ -72,7 +81,7 @@ final class WatchdogThread {
             idleSince = 0;
             LockSupport.parkNanos(TimeUnit.MILLISECONDS.toNanos(tickMillis));
             long now = System.nanoTime();
-            for (Watchdog w : OPEN) w.tick(now);
+            for (Watched w : OPEN) w.tick(now);
         }
     }
 
