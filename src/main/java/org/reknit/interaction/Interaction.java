@@ -626,7 +626,7 @@ public final class Interaction implements AutoCloseable {
 
     void say(Reply r) {
         replies.add(r);
-        events.emit(new InteractionEvents.ReplyGiven(r.getClass().getSimpleName(), r.text(), r instanceof Advice));
+        events.emit(new InteractionEvents.ReplyGiven(r));
     }
 
     private String word(String key) { return phrasing.word(key); }

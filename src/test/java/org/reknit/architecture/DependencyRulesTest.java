@@ -75,7 +75,8 @@ class DependencyRulesTest {
 
     /**
      * Cycles known and not broken yet, each with why; this list only shrinks. Advice extends the sealed Reply,
-     * which must name it in its permits clause: moving Advice into Reply's file (Reply.Advice) ends it.
+     * which must name it in its permits clause; no code of Reply uses it. Ending it means moving Advice into
+     * Reply's file, which renames a public type of the dialogue API ({@code Reply.Advice}, docs/INTERACTION.md).
      */
     private static final List<Set<String>> KNOWN_CYCLES = List.of(
             Set.of("org/reknit/interaction/Advice", "org/reknit/interaction/Reply"));
