@@ -9,13 +9,19 @@ public final class InteractionEvents {
     /** A turn: {@code kind} is the command ("task", "done", "next", ...), {@code task} the task named, if any. */
     public record TurnTaken(String kind, String task) implements TraceEvent { }
 
-    /** A reply, as given: hosts decide on its type ({@code reply() instanceof Reply.Warning}), not on a name. */
+    /**
+     * A reply, as given: hosts decide on its type ({@code reply() instanceof Reply.Warning}), not on a name.
+     *
+     * @param reply the reply
+     */
     public record ReplyGiven(Reply reply) implements TraceEvent {
-        /** Its record name ({@code ProposeExecute}, {@code Ok}, ...), for traces. */
+        /** {@return its record name ({@code ProposeExecute}, {@code Ok}, ...), for traces} */
         public String kind() { return reply.getClass().getSimpleName(); }
 
+        /** {@return its sentence} */
         public String text() { return reply.text(); }
 
+        /** {@return whether it is an {@link Advice}} */
         public boolean advice() { return reply instanceof Advice; }
     }
 }
