@@ -137,13 +137,13 @@ def main():
             full = (os.path.join(pddl, name + "-domain.pddl"), os.path.join(pddl, name + "-problem.pddl"))
             pos = (os.path.join(pddl, name + "-pos-domain.pddl"), os.path.join(pddl, name + "-pos-problem.pddl"))
             runs = {
-                "ours_bfs": lambda: ours.measure(name, "BREADTH_FIRST", 20 if with_astar else 1, 5000),
+                "ours_bfs": lambda: ours.measure(name, "BREADTH_FIRST", 10 if with_astar else 1, 2000),
                 "pyp_bfs": lambda: pyperplan(venv, *pos, "bfs"),
                 "fd_blind": lambda: fast_downward(venv, *full, "astar(blind())"),
             }
             if with_astar:
                 runs.update({
-                    "ours_astar": lambda: ours.measure(name, "ASTAR_HMAX", 20, 5000),
+                    "ours_astar": lambda: ours.measure(name, "ASTAR_HMAX", 10, 2000),
                     "pyp_astar": lambda: pyperplan(venv, *pos, "astar", "hmax"),
                     "fd_hmax": lambda: fast_downward(venv, *full, "astar(hmax())"),
                 })

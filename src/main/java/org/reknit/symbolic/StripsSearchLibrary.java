@@ -231,23 +231,51 @@ public final class StripsSearchLibrary extends Library {
 
     /** The next state to expand: its handle, or {@code exhausted} / {@code length_limit} when none is left. */
     public boolean rk_pop_1(Term result) {
+        int s = popBest();
+        return unify(result, s >= 0 ? new Int(s) : new Struct(cutByLength ? "length_limit" : "exhausted"));
+    }
+
+    /**
+     * A* steps in Java (no derived preconditions). When the goal is ground fluents, pops, tests and expands up
+     * to 64 states; result {@code found(S)}, {@code open} (more to do), {@code exhausted}, {@code length_limit}
+     * or {@code stop}. Otherwise pops one state and answers {@code test(S)}: the theory tests the goal and
+     * expands it with rk_expand_astar/2.
+     */
+    public boolean rk_astar_steps_1(Term result) {
+        for (int steps = 0; steps < (fluentGoal == null ? 1 : 64); steps++) {
+            int s = popBest();
+            if (s < 0) return unify(result, new Struct(cutByLength ? "length_limit" : "exhausted"));
+            if (fluentGoal == null) return unify(result, new Struct("test", new Int(s)));
+            store.read(s, current);
+            if (isGoal(current)) return unify(result, new Struct("found", new Int(s)));
+            if (!expandAstar(s)) return unify(result, STOP);
+        }
+        return unify(result, OPEN);
+    }
+
+    private int popBest() {
         while (!open.isEmpty()) {
             int g = open.peekG();
             int s = open.pop();
-            if (g == bestG[s]) return unify(result, new Int(s));
+            if (g == bestG[s]) return s;
         }
-        return unify(result, new Struct(cutByLength ? "length_limit" : "exhausted"));
+        return -1;
+    }
+
+    /** Pushes the successors of {@code from}, whose bits are in {@link #current}; false at a bound. */
+    private boolean expandAstar(int from) {
+        int n = index.applicable(current, buffer);
+        for (int k = 0; k < n; k++) {
+            if (!push(from, buffer[k])) return false;
+        }
+        return true;
     }
 
     /** A*: pushes every successor of S (fluent preconditions only). Result: open, or stop at a bound. */
     public boolean rk_expand_astar_2(Term s, Term result) {
         int from = handle(s);
         store.read(from, current);
-        int n = index.applicable(current, buffer);
-        for (int k = 0; k < n; k++) {
-            if (!push(from, buffer[k])) return unify(result, STOP);
-        }
-        return unify(result, OPEN);
+        return unify(result, expandAstar(from) ? OPEN : STOP);
     }
 
     /** A*: pushes the successor of S by action I (its derived precondition already judged). open or stop. */

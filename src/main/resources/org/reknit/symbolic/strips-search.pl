@@ -24,7 +24,10 @@
 %   rk_next(S, I, S2)       bfs: S2 = result of action I in S if that state is new (it joins the next
 %                           layer); fails on a duplicate; S2 = stop once a bound (states, time) is hit
 %   rk_take_layer(F, T)     bfs: the states generated since the last call are the handles F .. T-1
-%   rk_pop(P)               astar: P = the open state of least f = g + h, or exhausted / length_limit
+%   rk_astar_steps(R)       astar, java: pops, tests and expands up to 64 states when the goal is ground
+%                           fluents (R = found(S), open, exhausted, length_limit or stop), else pops one
+%                           (R = test(S)) for goal/1 and rk_expand_astar/2
+%   rk_pop(P)               astar, prolog: P = the open state of least f = g + h, or exhausted / length_limit
 %   rk_expand_astar(S, R)   astar, java: pushes the successors of S; R = open or stop
 %   rk_push(S, I, R)        astar, prolog: pushes the result of action I in S; R = open or stop
 %   rk_goal(S)              the goal holds in S (used by goal/1 when the goal is ground fluents only)
@@ -105,8 +108,9 @@ split(Size, _, Kind, From, To, Outcome) :-
 after_half(open, Kind, From, To, Outcome) :- !, range(Kind, From, To, Outcome).
 after_half(Outcome, _, _, _, Outcome).
 
-% Expanding in Java takes up to 64 states per call: tuProlog's resolution costs more than expanding a
-% state of a small task, and a call per state would be most of the search time.
+% Expanding in Java takes up to 64 states per call (rk_expand/3 here, rk_astar_steps/1 for A*): one
+% tuProlog resolution step (clause copy with fresh variable names, unification) costs more than expanding
+% a state of a small task, and a round of calls per state would be most of the search time.
 leaf(layer(java), 64) :- !.
 leaf(_, 1).
 
@@ -114,7 +118,8 @@ step(layer(java), From, To, Outcome) :- !, rk_expand(From, To, R), expanded(R, O
 step(layer(prolog), S, _, Outcome) :- !, rk_applicable(S, N), range(actions(S), 0, N, Outcome).
 step(actions(S), K, _, Outcome) :- !, rk_action(S, K, A), try_one(A, S, Outcome).
 step(goals, S, _, Outcome) :- !, judge(S, Outcome).
-step(astar(E), _, _, Outcome) :- !, rk_pop(P), popped(P, E, Outcome).
+step(astar(java), _, _, Outcome) :- !, rk_astar_steps(R), astar_stepped(R, Outcome).
+step(astar(prolog), _, _, Outcome) :- !, rk_pop(P), popped(P, prolog, Outcome).
 step(pushes(S), K, _, Outcome) :- rk_action(S, K, A), push_one(A, S, Outcome).
 
 push_one(A, S, Outcome) :- admissible(A, S, I), !, rk_push(S, I, R), pushed(R, Outcome).
@@ -144,6 +149,10 @@ judge(S, found(S)) :- goal(S), !.
 judge(_, open).
 
 % ---- A* ----
+
+astar_stepped(test(S), Outcome) :- !, popped(S, java, Outcome).
+astar_stepped(stop, stopped) :- !.
+astar_stepped(Outcome, Outcome).
 
 popped(exhausted, _, exhausted) :- !.
 popped(length_limit, _, length_limit) :- !.

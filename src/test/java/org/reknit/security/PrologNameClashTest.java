@@ -49,7 +49,7 @@ import org.reknit.world.WorldOperators;
  */
 class PrologNameClashTest {
     private static final Set<String> SEARCH_LIBRARY = Set.of("rk_initial/1", "rk_strategy/1", "rk_expand/3",
-            "rk_applicable/2", "rk_action/3", "rk_next/3", "rk_take_layer/2", "rk_pop/1", "rk_expand_astar/2",
+            "rk_applicable/2", "rk_action/3", "rk_next/3", "rk_take_layer/2", "rk_astar_steps/1", "rk_pop/1", "rk_expand_astar/2",
             "rk_push/3", "rk_goal/1", "rk_holds/2", "rk_atoms/3");
 
     /** The predicates of the test model itself, which a clash would declare twice. */
