@@ -128,12 +128,17 @@ def main():
     big = rest[rest.index("--big") + 1:] if "--big" in rest else []
     small = rest[:rest.index("--big")] if "--big" in rest else rest
     ours = Ours(classpath)
-    samples = {}
+    print("| problem | length | states: ours BFS / pyperplan bfs (expanded) / FD blind (generated) "
+          "| ms search: ours BFS (whole plan() call) / pyperplan bfs / FD blind | ours/pyperplan | ours/FD "
+          "| A* h_max states: ours / FD | ms: ours A* (whole call) / pyperplan astar hmax / FD astar(hmax) "
+          "| ours A*/pyperplan A* | ours A*/FD A* | rounds | load |", flush=True)
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|", flush=True)
+    disagreements = 0
     plan = [(name, rounds, True) for name in small] + [(name, 1, False) for name in big]
-    for round_no in range(max(rounds, 1)):
-        for name, wanted, with_astar in plan:
-            if round_no >= wanted:
-                continue
+    # one problem at a time, its rounds in turn (ABAB...), its row printed as soon as it is done
+    for name, wanted, with_astar in plan:
+        samples = {}
+        for round_no in range(wanted):
             full = (os.path.join(pddl, name + "-domain.pddl"), os.path.join(pddl, name + "-problem.pddl"))
             pos = (os.path.join(pddl, name + "-pos-domain.pddl"), os.path.join(pddl, name + "-pos-problem.pddl"))
             runs = {
@@ -148,18 +153,9 @@ def main():
                     "fd_hmax": lambda: fast_downward(venv, *full, "astar(hmax())"),
                 })
             for key, measure in runs.items():
-                samples.setdefault(name, {}).setdefault(key, []).append(measure())
-            print(f"# round {round_no + 1} {name} done", file=sys.stderr, flush=True)
-    ours.close()
-
-    print("| problem | length | states: ours BFS / pyperplan bfs (expanded) / FD blind (generated) "
-          "| ms search: ours BFS (whole plan() call) / pyperplan bfs / FD blind | ours/pyperplan | ours/FD "
-          "| A* h_max states: ours / FD | ms: ours A* (whole call) / pyperplan astar hmax / FD astar(hmax) "
-          "| ours A*/pyperplan A* | ours A*/FD A* | rounds |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
-    disagreements = 0
-    for name, _, _ in plan:
-        m = {k: median_of(v) for k, v in samples[name].items()}
+                samples.setdefault(key, []).append(measure())
+        load = open("/proc/loadavg").read().split()[0]
+        m = {k: median_of(v) for k, v in samples.items()}
         lengths = {r["length"] for r in m.values() if "error" not in r}
         agree = len(lengths) == 1
         disagreements += 0 if agree else 1
@@ -184,7 +180,8 @@ def main():
               f"| {ms('ours_bfs')} / {ms('pyp_bfs')} / {ms('fd_blind')} | {rat('ours_bfs', 'pyp_bfs')} "
               f"| {rat('ours_bfs', 'fd_blind')} | {states('ours_astar')} / {states('fd_hmax')} "
               f"| {ms('ours_astar')} / {ms('pyp_astar')} / {ms('fd_hmax')} | {rat('ours_astar', 'pyp_astar')} "
-              f"| {rat('ours_astar', 'fd_hmax')} | {m['ours_bfs'].get('rounds', 0)} |")
+              f"| {rat('ours_astar', 'fd_hmax')} | {m['ours_bfs'].get('rounds', 0)} | {load} |", flush=True)
+    ours.close()
     print()
     print(f"optimal plan lengths disagree on {disagreements} problem(s)")
     return 1 if disagreements else 0

@@ -20,11 +20,12 @@ import java.util.concurrent.TimeUnit;
 import org.reknit.symbolic.PlanResult.Status;
 
 /**
- * Forward breadth-first STRIPS planner written in Prolog ({@code strips-search.pl}) on tuProlog, with its hot
- * loops in {@link StripsSearchLibrary}. Returns a shortest plan, deterministically: operators in problem
- * order, parameters in object order. Before searching it drops operators irrelevant to the goal, grounds
- * the rest and answers NO_PLAN at once when the goal is unreachable under the delete relaxation. Every plan
- * is checked by {@link PlanValidator} before it is returned.
+ * Forward STRIPS planner written in Prolog ({@code strips-search.pl}) on tuProlog, with its hot loops in
+ * {@link StripsSearchLibrary}: breadth-first by default, or A* with h_max ({@link SearchStrategy}); both return
+ * a shortest plan, deterministically (operators in problem order, parameters in object order). Before
+ * searching it drops operators irrelevant to the goal, grounds the rest and answers NO_PLAN at once when the
+ * goal is unreachable under the delete relaxation. Every plan is checked by {@link PlanValidator} before it is
+ * returned.
  *
  * <p>An instance owns one warm tuProlog engine and is not for concurrent use: calls on one instance are
  * serialised; use one instance per thread for parallel planning.
