@@ -87,10 +87,11 @@ class Ours:
         f = self.proc.stdout.readline().rstrip("\n").split("\t")
         if len(f) < 8:
             return {"error": "planner server stopped"}
-        status, length, states, median_us, search_us = f[2], int(f[3]), int(f[4]), int(f[5]), int(f[8])
+        status, length, states, search_wall_us, search_cpu_us = f[2], int(f[3]), int(f[4]), int(f[8]), int(f[9])
         if status != "FOUND":
             return {"error": status}
-        return {"search_ms": search_us / 1000, "call_ms": median_us / 1000, "length": length, "states": states}
+        # CPU time, as pyperplan (time.process_time) and Fast Downward report theirs; wall time beside it
+        return {"search_ms": search_cpu_us / 1000, "call_ms": search_wall_us / 1000, "length": length, "states": states}
 
     def close(self):
         self.proc.stdin.close()
@@ -129,8 +130,8 @@ def main():
     small = rest[:rest.index("--big")] if "--big" in rest else rest
     ours = Ours(classpath)
     print("| problem | length | states: ours BFS / pyperplan bfs (expanded) / FD blind (generated) "
-          "| ms search: ours BFS (whole plan() call) / pyperplan bfs / FD blind | ours/pyperplan | ours/FD "
-          "| A* h_max states: ours / FD | ms: ours A* (whole call) / pyperplan astar hmax / FD astar(hmax) "
+          "| ms search CPU: ours BFS (wall) / pyperplan bfs / FD blind | ours/pyperplan | ours/FD "
+          "| A* h_max states: ours / FD | ms CPU: ours A* (wall) / pyperplan astar hmax / FD astar(hmax) "
           "| ours A*/pyperplan A* | ours A*/FD A* | rounds | load |", flush=True)
     print("|---|---|---|---|---|---|---|---|---|---|---|---|", flush=True)
     disagreements = 0

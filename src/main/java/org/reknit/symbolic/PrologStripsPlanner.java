@@ -106,6 +106,7 @@ public final class PrologStripsPlanner implements Planner {
     public synchronized PlanResult plan(PlanningProblem problem, PlannerBounds bounds) {
         long start = System.nanoTime();
         lastSearchNanos = 0;
+        lastSearchCpuNanos = 0;
         PlanningWorld world = this.world;
         if (world == null || !world.isWorldOf(problem)) {
             world = PlanningWorld.of(problem); // checks the world; throws before anything is kept
@@ -148,9 +149,11 @@ public final class PrologStripsPlanner implements Planner {
             Var result = new Var("Result");
             SolveInfo info;
             long searchStart = System.nanoTime();
+            long cpuStart = CPU.getCurrentThreadCpuTime();
             try {
                 info = engine.solve(new Struct("plan", new Int(bounds.maxPlanLength()), result));
                 lastSearchNanos = System.nanoTime() - searchStart;
+                lastSearchCpuNanos = CPU.getCurrentThreadCpuTime() - cpuStart;
             } catch (StackOverflowError e) {
                 engine = freshEngine(); // what the overflow left half-done is not worth trusting
                 throw new IllegalArgumentException("the rules nest terms or calls deeper than the stack allows");
@@ -279,7 +282,17 @@ public final class PrologStripsPlanner implements Planner {
         return (System.nanoTime() - startNanos) / 1_000;
     }
 
+    private static final java.lang.management.ThreadMXBean CPU = java.lang.management.ManagementFactory.getThreadMXBean();
     private long lastSearchNanos;
+    private long lastSearchCpuNanos;
+
+    /**
+     * The CPU time of this thread in the last call's search (tuProlog solves on the calling thread): what
+     * pyperplan and Fast Downward report as their search time, and what a loaded machine does not inflate.
+     */
+    public synchronized long lastSearchCpuNanos() {
+        return lastSearchCpuNanos;
+    }
 
     /**
      * How long the last call's search took (the Prolog solve: expansion, goal tests, bounds), without the

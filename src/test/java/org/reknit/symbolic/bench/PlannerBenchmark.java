@@ -127,8 +127,8 @@ public final class PlannerBenchmark {
 
     /**
      * Reads lines {@code PROBLEM STRATEGY MAX_RUNS BUDGET_MS} on standard input and answers each with one TSV
-     * line: {@code problem strategy status length states median_us min_us runs search_median_us}
-     * (search: {@link PrologStripsPlanner#lastSearchNanos()}), warm (one call first, not
+     * line: {@code problem strategy status length states median_us min_us runs search_median_us search_cpu_median_us}
+     * (search: {@link PrologStripsPlanner#lastSearchNanos()} and {@link PrologStripsPlanner#lastSearchCpuNanos()}), warm (one call first, not
      * timed). scripts/bench-planner-compare.py drives it, so that Reknit and the external planners take
      * turns on each problem at the same load.
      */
@@ -152,17 +152,20 @@ public final class PlannerBenchmark {
             PlanResult last = planner.plan(p, BOUNDS);
             List<Long> times = new ArrayList<>();
             List<Long> searches = new ArrayList<>();
+            List<Long> cpus = new ArrayList<>();
             while (times.size() < maxRuns && (times.isEmpty() || System.nanoTime() < budget)) {
                 long t0 = System.nanoTime();
                 last = planner.plan(p, BOUNDS);
                 times.add((System.nanoTime() - t0) / 1_000);
                 searches.add(planner.lastSearchNanos() / 1_000);
+                cpus.add(planner.lastSearchCpuNanos() / 1_000);
             }
             long[] sorted = times.stream().mapToLong(Long::longValue).sorted().toArray();
             long[] search = searches.stream().mapToLong(Long::longValue).sorted().toArray();
-            System.out.printf(Locale.ROOT, "%s\t%s\t%s\t%d\t%d\t%d\t%d\t%d\t%d%n", f[0], strategy, last.status(),
+            long[] cpu = cpus.stream().mapToLong(Long::longValue).sorted().toArray();
+            System.out.printf(Locale.ROOT, "%s\t%s\t%s\t%d\t%d\t%d\t%d\t%d\t%d\t%d%n", f[0], strategy, last.status(),
                     last.found() ? last.plan().size() : -1, last.statesGenerated(), sorted[sorted.length / 2], sorted[0],
-                    sorted.length, search[search.length / 2]);
+                    sorted.length, search[search.length / 2], cpu[cpu.length / 2]);
             System.out.flush();
         }
     }
