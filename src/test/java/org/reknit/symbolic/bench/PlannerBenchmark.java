@@ -127,7 +127,7 @@ public final class PlannerBenchmark {
 
     /**
      * Reads lines {@code PROBLEM STRATEGY MAX_RUNS BUDGET_MS} on standard input and answers each with one TSV
-     * line: {@code problem strategy status length states median_us min_us runs search_median_us search_cpu_median_us}
+     * line (after warm-up calls): {@code problem strategy status length states median_us min_us runs search_median_us search_cpu_median_us}
      * (search: {@link PrologStripsPlanner#lastSearchNanos()} and {@link PrologStripsPlanner#lastSearchCpuNanos()}), warm (one call first, not
      * timed). scripts/bench-planner-compare.py drives it, so that Reknit and the external planners take
      * turns on each problem at the same load.
@@ -149,7 +149,10 @@ public final class PlannerBenchmark {
             PrologStripsPlanner planner = planners.computeIfAbsent(strategy, PrologStripsPlanner::new);
             int maxRuns = Integer.parseInt(f[2]);
             long budget = System.nanoTime() + Long.parseLong(f[3]) * 1_000_000L;
+            // warm as a long-running repair process is: up to 100 untimed calls within 1 s (at least one)
             PlanResult last = planner.plan(p, BOUNDS);
+            long warm = System.nanoTime() + 1_000_000_000L;
+            for (int i = 1; i < 100 && System.nanoTime() < warm; i++) last = planner.plan(p, BOUNDS);
             List<Long> times = new ArrayList<>();
             List<Long> searches = new ArrayList<>();
             List<Long> cpus = new ArrayList<>();
@@ -216,7 +219,7 @@ public final class PlannerBenchmark {
      */
     private static void scale(int runs) {
         PrologStripsPlanner planner = new PrologStripsPlanner();
-        System.out.println("problem\tstatus\tlength\tstates\tmedian_ms\tus_per_state\truns");
+        System.out.println("problem\tstatus\tlength\tstates\tmedian_ms\tus_per_state\tsearch_cpu_us_per_state\truns");
         List<String> names = new ArrayList<>();
         for (int n = 4; n <= 13; n++) names.add("doors" + n);
         for (String name : List.of("blocks6", "blocks8", "blocks9", "blocks10", "gripper6", "gripper8", "gripper10",
@@ -229,16 +232,19 @@ public final class PlannerBenchmark {
             PlanResult last = planner.plan(p, BOUNDS);
             int n = last.statesGenerated() > 100_000 ? 1 : runs;
             List<Long> times = new ArrayList<>();
+            List<Long> cpus = new ArrayList<>();
             for (int i = 0; i < n; i++) {
                 long t0 = System.nanoTime();
                 last = planner.plan(p, BOUNDS);
                 times.add((System.nanoTime() - t0) / 1_000);
+                cpus.add(planner.lastSearchCpuNanos() / 1_000);
             }
             long[] sorted = times.stream().mapToLong(Long::longValue).sorted().toArray();
             long median = sorted[sorted.length / 2];
-            System.out.printf(Locale.ROOT, "%s\t%s\t%d\t%d\t%.1f\t%.2f\t%d%n", name, last.status(),
+            long cpu = cpus.stream().mapToLong(Long::longValue).sorted().toArray()[cpus.size() / 2];
+            System.out.printf(Locale.ROOT, "%s\t%s\t%d\t%d\t%.1f\t%.2f\t%.2f\t%d%n", name, last.status(),
                     last.found() ? last.plan().size() : -1, last.statesGenerated(), median / 1e3,
-                    (double) median / last.statesGenerated(), sorted.length);
+                    (double) median / last.statesGenerated(), (double) cpu / last.statesGenerated(), sorted.length);
             System.out.flush();
         }
     }
