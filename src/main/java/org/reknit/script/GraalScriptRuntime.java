@@ -26,6 +26,7 @@ public final class GraalScriptRuntime implements ScriptRuntime {
     private final ScriptCompiler compiler;
     private final TimedExecutor executor;
     private final ValueBridge values;
+    private final WorldGraph world;
 
     /** Script output ({@code print}, {@code console.log}) goes to standard error, keeping stdout for reports. */
     public GraalScriptRuntime(ScriptPolicy policy) {
@@ -52,6 +53,12 @@ public final class GraalScriptRuntime implements ScriptRuntime {
                 ? new Watchdog(context, policy.timeout(), policy.budget(), "reknit-script-watchdog") : null;
         this.executor = new TimedExecutor(context, failures, watchdog);
         this.values = new ValueBridge(context, helpers, executor);
+        try {
+            this.world = new WorldGraph(context, executor);
+        } catch (RuntimeException e) {
+            context.close(true);
+            throw e;
+        }
     }
 
     private static Context sandboxedContext(ScriptPolicy policy, OutputStream out) {
@@ -265,6 +272,38 @@ public final class GraalScriptRuntime implements ScriptRuntime {
     @Override
     public String typeOf(Object value) {
         return values.typeOf(value);
+    }
+
+    /**
+     * Notes the objects and functions the init scripts made, by the path at which they are found from the
+     * globals: call it once, right after the init scripts, in the run that will be snapshot and in the one that
+     * restores it ({@link #saveWorld}, {@link #loadWorld}).
+     */
+    public void rememberInitWorld() {
+        world.rememberInitWorld();
+    }
+
+    /**
+     * The model's globals and the given values as JSON text (docs/SESSIONS.md, "Snapshot and restore").
+     *
+     * @param labels how a refusal names each root ({@code $this of Transport/navigate})
+     * @param roots  JS values of this runtime to keep with the globals, sharing their objects
+     * @return the world as JSON
+     * @throws WorldNotKept naming the path to a value that cannot be kept
+     */
+    public com.fasterxml.jackson.databind.JsonNode saveWorld(List<String> labels, List<Object> roots) {
+        return world.write(labels, roots);
+    }
+
+    /**
+     * Rebuilds, after the init scripts ran again and {@link #rememberInitWorld()}, the world {@link #saveWorld}
+     * wrote; returns the roots, in order.
+     *
+     * @param json what {@link #saveWorld} returned
+     * @return the roots' values in this runtime
+     */
+    public List<Object> loadWorld(com.fasterxml.jackson.databind.JsonNode json) {
+        return world.read(json);
     }
 
     @Override

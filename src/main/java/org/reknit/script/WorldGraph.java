@@ -1,0 +1,480 @@
+package org.reknit.script;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+
+import org.graalvm.polyglot.Context;
+import org.graalvm.polyglot.Source;
+import org.graalvm.polyglot.Value;
+
+/**
+ * The JavaScript world as data, for a session's snapshot (docs/SESSIONS.md, "Snapshot and restore"). The world
+ * is an object graph: it is written as a table of objects whose values refer to each other by index, so that
+ * identity, shared parts and cycles survive; a prototype is written as the object it is (most often a
+ * constructor's {@code prototype} made by an init script). Functions cannot be written: those the init scripts
+ * made are named by the path at which the walk after the init scripts ({@link #rememberInitWorld()}) found
+ * them, and restoring first runs the init scripts again, so the same path gives the new run's function; every
+ * object that walk found is restored into the new run's object at that path, so that closures of init-time
+ * functions see the restored data. Anything else (a function made later, a getter, a symbol key, a Date, a Map,
+ * a Java object) is refused with the path to it, never dropped. Like {@link JsHelpers}, the code captures every
+ * built-in it uses when the runtime is made, so a model cannot make it run model code (a Proxy's traps aside).
+ */
+final class WorldGraph {
+    /** ECMAScript 5, because trusted scripts run with Nashorn compatibility (no Map, no Reflect, no Symbol there). */
+    private static final String SOURCE = """
+            (function (hostCheck) {
+              var g = (function () { return this; })();
+              var getNames = Object.getOwnPropertyNames, getSymbols = Object.getOwnPropertySymbols,
+                  describe = Object.getOwnPropertyDescriptor, getProto = Object.getPrototypeOf,
+                  setProto = Object.setPrototypeOf, define = Object.defineProperty, isArray = Array.isArray,
+                  isExtensible = Object.isExtensible, preventExtensions = Object.preventExtensions, create = Object.create,
+                  stringify = JSON.stringify, parse = JSON.parse, NumberType = Number, StringType = String,
+                  BigIntType = typeof BigInt === 'function' ? BigInt : null, objectProto = Object.prototype,
+                  arrayProto = Array.prototype, functionProto = Function.prototype,
+                  isView = typeof ArrayBuffer === 'function' ? ArrayBuffer.isView : null,
+                  methodCall = Function.prototype.call, bind = Function.prototype.bind;
+              function uncurry(m) { return methodCall.call(bind, methodCall, m); }
+              var own = uncurry(Object.prototype.hasOwnProperty), push = uncurry(Array.prototype.push),
+                  charAt = uncurry(String.prototype.charCodeAt), lastIndexOf = uncurry(String.prototype.lastIndexOf),
+                  indexOf = uncurry(String.prototype.indexOf), substring = uncurry(String.prototype.substring);
+              function getter(proto, name) { var d = describe(proto, name); return d && d.get ? uncurry(d.get) : null; }
+              function method(type, name) { return typeof type === 'function' ? uncurry(type.prototype[name]) : null; }
+              /** Objects with internal slots a table of properties cannot rebuild: each brand check throws for others. */
+              var brands = [
+                'a Date', uncurry(Date.prototype.getTime), 'a RegExp', getter(RegExp.prototype, 'source'),
+                'a Number object', uncurry(Number.prototype.valueOf), 'a String object', uncurry(String.prototype.valueOf),
+                'a Boolean object', uncurry(Boolean.prototype.valueOf),
+                'a Map', typeof Map === 'function' ? getter(Map.prototype, 'size') : null,
+                'a Set', typeof Set === 'function' ? getter(Set.prototype, 'size') : null,
+                'a WeakMap', method(typeof WeakMap === 'function' ? WeakMap : null, 'has'),
+                'a WeakSet', method(typeof WeakSet === 'function' ? WeakSet : null, 'has'),
+                'an ArrayBuffer', typeof ArrayBuffer === 'function' ? getter(ArrayBuffer.prototype, 'byteLength') : null
+              ];
+              var FUNCTION_OWN = { length: 1, name: 1, prototype: 1, arguments: 1, caller: 1 };
+
+              function isObject(v) { return (typeof v === 'object' && v !== null) || typeof v === 'function'; }
+              /** 0: a name (a.b), 1: an index (a[2]), 2: anything else (a["x y"]); no RegExp, whose exec a model can replace. */
+              function keyForm(key) {
+                var n = key.length, digits = n > 0, name = n > 0, c;
+                for (var i = 0; i < n; i++) {
+                  c = charAt(key, i);
+                  var digit = c >= 48 && c <= 57, letter = (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 95 || c === 36;
+                  if (!digit) digits = false;
+                  if (!letter && !(digit && i > 0)) name = false;
+                }
+                if (digits && (n === 1 || charAt(key, 0) !== 48)) return 1;
+                return name ? 0 : 2;
+              }
+              function child(path, key) {
+                var form = keyForm(key);
+                return form === 0 ? path + '.' + key : form === 1 ? path + '[' + key + ']' : path + '[' + stringify(key) + ']';
+              }
+
+              // The built-ins as they are now, before any model script: a value that is one of them is written by name.
+              var builtinList = [], builtinByName = create(null), builtinGlobals = create(null);
+              function builtin(v, name) {
+                if (!isObject(v) || builtinByName[name] !== undefined) return;
+                push(builtinList, v);
+                push(builtinList, name);
+                builtinByName[name] = v;
+              }
+              builtin(g, 'globalThis');
+              var globalNames = getNames(g), i;
+              for (i = 0; i < globalNames.length; i++) {
+                var gd = describe(g, globalNames[i]);
+                builtinGlobals[globalNames[i]] = gd;
+                if (!own(gd, 'value') || !isObject(gd.value)) continue;
+                builtin(gd.value, globalNames[i]);
+                var pd = typeof gd.value === 'function' ? describe(gd.value, 'prototype') : undefined;
+                if (pd && own(pd, 'value')) builtin(pd.value, globalNames[i] + '.prototype');
+              }
+              function builtinName(v) {
+                for (var i = 0; i < builtinList.length; i += 2) if (builtinList[i] === v) return builtinList[i + 1];
+                return null;
+              }
+              /** A member of a built-in namespace or prototype ({@code JSON.stringify}) as it was at the start; null if none. */
+              function builtinMember(v) {
+                for (var i = 0; i < builtinList.length; i += 2) {
+                  var ns = builtinList[i], keys = getNames(ns);
+                  for (var k = 0; k < keys.length; k++) {
+                    var d = describe(ns, keys[k]);
+                    if (d && own(d, 'value') && d.value === v) return builtinList[i + 1] + '.' + keys[k];
+                  }
+                }
+                return null;
+              }
+              function builtinAt(name) {
+                if (builtinByName[name] !== undefined) return builtinByName[name];
+                var dot = lastIndexOf(name, '.'), ns = dot > 0 ? builtinByName[substring(name, 0, dot)] : undefined;
+                var d = ns === undefined ? undefined : describe(ns, substring(name, dot + 1));
+                if (!d || !own(d, 'value')) throw new Error('no built-in ' + name + ' here');
+                return d.value;
+              }
+
+              /** The globals the model made or changed, in the global object's order. */
+              function modelGlobals() {
+                var names = getNames(g), out = [];
+                for (var i = 0; i < names.length; i++) {
+                  var d = describe(g, names[i]), b = builtinGlobals[names[i]];
+                  if (b && b.value === d.value && b.get === d.get && b.set === d.set) continue;
+                  push(out, names[i]);
+                }
+                return out;
+              }
+
+              function Refused(message) { this.message = message; }
+              function flagsOf(d) {
+                var f = (d.writable ? 'w' : '') + (d.enumerable ? 'e' : '') + (d.configurable ? 'c' : '');
+                return f === 'wec' ? undefined : f;
+              }
+              function exotic(x) {
+                for (var i = 0; i < brands.length; i += 2) {
+                  if (brands[i + 1] === null) continue;
+                  try { brands[i + 1](x); return brands[i]; } catch (e) { /* not one */ }
+                }
+                return isView !== null && isView(x) ? 'a typed array or DataView' : null;
+              }
+              /** A value as JSON; an object is {$obj: n}, n its index in {@code found} (object, path, object, path...). */
+              function value(v, path, found) {
+                switch (typeof v) {
+                  case 'undefined': return { $undefined: true };
+                  case 'string': case 'boolean': return v;
+                  case 'number':
+                    if (v !== v || v === Infinity || v === -Infinity) return { $number: StringType(v) };
+                    return v === 0 && 1 / v < 0 ? { $number: '-0' } : v;
+                  case 'bigint': return { $bigint: StringType(v) };
+                  case 'symbol': throw new Refused(path + ' is a symbol');
+                }
+                if (v === null) return null;
+                if (hostCheck(v)) throw new Refused(path + ' is a Java object (scripts were trusted)');
+                var name = builtinName(v);
+                if (name !== null) return { $builtin: name };
+                // Refused here, before the object is looked up by identity (a wrapper object has none to the host).
+                var what = typeof v === 'object' && !isArray(v) ? exotic(v) : null;
+                if (what) throw new Refused(path + ' is ' + what);
+                push(found, v);
+                push(found, path);
+                return { $obj: found.length / 2 - 1 };
+              }
+              function property(o, key, path, found) {
+                var d = describe(o, key), at = child(path, key);
+                if (!own(d, 'value')) throw new Refused(at + ' is a getter or setter');
+                var p = [key, value(d.value, at, found)], f = flagsOf(d);
+                if (f !== undefined) push(p, f);
+                return p;
+              }
+              /** [JSON text, object, path, object, path...], or the refusal's message. */
+              function answer(work) {
+                var found = [];
+                try {
+                  var out = [stringify(work(found))];
+                  for (var i = 0; i < found.length; i++) push(out, found[i]);
+                  return out;
+                } catch (e) {
+                  if (e instanceof Refused) return e.message;
+                  throw e;
+                }
+              }
+              function inspect(o, path) {
+                return answer(function (found) {
+                  var kind = typeof o === 'function' ? 'function' : isArray(o) ? 'array' : 'object';
+                  if (getSymbols && getSymbols(o).length) throw new Refused(path + ' has a property keyed by a symbol');
+                  var e = { kind: kind }, keys = getNames(o), props = [];
+                  var proto = getProto(o), standard = kind === 'array' ? arrayProto : objectProto;
+                  if (kind !== 'function' && proto !== standard) e.proto = proto === null ? null : value(proto, path + '.__proto__', found);
+                  for (var i = 0; i < keys.length; i++) {
+                    if (kind === 'function' && own(FUNCTION_OWN, keys[i])) continue;
+                    push(props, property(o, keys[i], path, found));
+                  }
+                  e.props = props;
+                  if (!isExtensible(o)) e.extensible = false;
+                  return e;
+                });
+              }
+              function inspectGlobals() {
+                return answer(function (found) {
+                  var names = modelGlobals(), props = [];
+                  for (var i = 0; i < names.length; i++) {
+                    var d = describe(g, names[i]);
+                    if (!own(d, 'value')) throw new Refused(names[i] + ' is a getter or setter');
+                    var p = [names[i], value(d.value, names[i], found)], f = flagsOf(d);
+                    if (f !== undefined) push(p, f);
+                    push(props, p);
+                  }
+                  return props;
+                });
+              }
+              function inspectRoot(v, label) {
+                return answer(function (found) { return value(v, label, found); });
+              }
+              /** What the walk after the init scripts notes: the model's objects, arrays and functions. */
+              function walked(v) {
+                return isObject(v) && !hostCheck(v) && builtinName(v) === null && (typeof v === 'function' || isArray(v) || exotic(v) === null);
+              }
+              /** For the walk after the init scripts: [object, path, ...] of o's data properties and prototype. */
+              function children(o, path) {
+                var out = [], keys = getNames(o);
+                for (var k = 0; k < keys.length; k++) {
+                  var d = describe(o, keys[k]);
+                  if (d && own(d, 'value') && walked(d.value)) {
+                    push(out, d.value);
+                    push(out, child(path, keys[k]));
+                  }
+                }
+                var proto = getProto(o);
+                if (walked(proto)) { push(out, proto); push(out, path + '.__proto__'); }
+                return out;
+              }
+              function globalRoots() {
+                var names = modelGlobals(), out = [];
+                for (var i = 0; i < names.length; i++) {
+                  var d = describe(g, names[i]);
+                  if (own(d, 'value') && walked(d.value)) { push(out, d.value); push(out, names[i]); }
+                }
+                return out;
+              }
+
+              /** Rebuilds a written world; {@code known[i]} is the object of entry i the init scripts made again, or undefined. */
+              function read(text, known) {
+                var s = parse(text), objects = s.objects, targets = [], i;
+                function decoded(v) {
+                  if (v === null || typeof v !== 'object') return v;
+                  if (own(v, '$ref')) return targets[v.$ref];
+                  if (own(v, '$undefined')) return undefined;
+                  if (own(v, '$number')) return NumberType(v.$number);
+                  if (own(v, '$bigint')) return BigIntType(v.$bigint);
+                  if (own(v, '$builtin')) return builtinAt(v.$builtin);
+                  throw new Error('not a value of a snapshot: ' + stringify(v));
+                }
+                function put(target, p) {
+                  var f = p.length > 2 ? p[2] : 'wec', key = p[0];
+                  var d = { value: decoded(p[1]), writable: indexOf(f, 'w') >= 0, enumerable: indexOf(f, 'e') >= 0,
+                            configurable: indexOf(f, 'c') >= 0 };
+                  var old = describe(target, key);
+                  if (old && !old.configurable) {
+                    if (old.writable) target[key] = d.value;
+                    return;
+                  }
+                  define(target, key, d);
+                }
+                for (i = 0; i < objects.length; i++) {
+                  push(targets, known[i] !== undefined ? known[i] : objects[i].kind === 'array' ? [] : {});
+                }
+                for (i = 0; i < objects.length; i++) {
+                  var entry = objects[i], target = targets[i], function_ = entry.kind === 'function';
+                  if (known[i] !== undefined) {
+                    if (!isExtensible(target)) continue;
+                    var keys = getNames(target);
+                    for (var k = 0; k < keys.length; k++) {
+                      if (function_ && own(FUNCTION_OWN, keys[k])) continue;
+                      if (describe(target, keys[k]).configurable) delete target[keys[k]];
+                    }
+                    if (entry.kind === 'array') target.length = 0;
+                  }
+                  if (!function_) {
+                    var proto = own(entry, 'proto') ? decoded(entry.proto) : entry.kind === 'array' ? arrayProto : objectProto;
+                    if (getProto(target) !== proto) setProto(target, proto);
+                  }
+                  for (var p = 0; p < entry.props.length; p++) put(target, entry.props[p]);
+                }
+                for (i = 0; i < objects.length; i++) if (objects[i].extensible === false) preventExtensions(targets[i]);
+                var kept = create(null);
+                for (i = 0; i < s.globals.length; i++) {
+                  kept[s.globals[i][0]] = true;
+                  put(g, s.globals[i]);
+                }
+                var now = modelGlobals();
+                for (i = 0; i < now.length; i++) if (kept[now[i]] !== true) delete g[now[i]];
+                var out = [];
+                for (i = 0; i < s.roots.length; i++) push(out, decoded(s.roots[i]));
+                return out;
+              }
+              return { builtinMember: builtinMember, inspect: inspect,
+                       inspectGlobals: inspectGlobals, inspectRoot: inspectRoot, children: children,
+                       globalRoots: globalRoots, read: read, newArray: function () { return []; } };
+            })
+            """;
+
+    private static final String HOST_CHECK = """
+            (function () {
+              try {
+                if (typeof Java === 'object' && Java !== null && typeof Java.isJavaObject === 'function') {
+                  var isJava = Java.isJavaObject, isType = typeof Java.isType === 'function' ? Java.isType : isJava;
+                  return function (x) { return isJava(x) || isType(x); };
+                }
+              } catch (sandboxRefusal) { /* the sandbox's getter: no Java objects can exist */ }
+              return function (x) { return false; };
+            })()
+            """;
+
+    private static final ObjectMapper JSON = new ObjectMapper();
+
+    private final TimedExecutor executor;
+    private final Value graph;
+    /**
+     * What the init scripts made, by identity (a polyglot {@link Value} of a JS object equals another of the same
+     * object; the JS side never hands over a built-in or a wrapper object) and by path; empty until
+     * {@link #rememberInitWorld()}.
+     */
+    private final Map<Value, String> knownPaths = new HashMap<>();
+    private final Map<String, Value> knownObjects = new HashMap<>();
+
+    WorldGraph(Context context, TimedExecutor executor) {
+        this.executor = executor;
+        Value hostCheck = context.eval(Source.newBuilder("js", HOST_CHECK, "reknit-world-host.js").internal(true).buildLiteral());
+        Value maker = context.eval(Source.newBuilder("js", SOURCE, "reknit-world-graph.js").internal(true).buildLiteral());
+        this.graph = maker.execute(hostCheck);
+    }
+
+    private Value call(String origin, String function, Object... arguments) {
+        return executor.timed(origin, 1, TimedExecutor.EXECUTE, graph.getMember(function), arguments, null);
+    }
+
+    /** Notes what the init scripts made: every object reachable from the model's globals, by the first path found. */
+    void rememberInitWorld() {
+        knownPaths.clear();
+        knownObjects.clear();
+        String origin = "remembering the world the init scripts made";
+        ArrayDeque<Value> queue = new ArrayDeque<>();
+        visit(call(origin, "globalRoots"), queue);
+        while (!queue.isEmpty()) {
+            Value o = queue.poll();
+            visit(call(origin, "children", o, knownPaths.get(o)), queue);
+        }
+    }
+
+    private void visit(Value found, ArrayDeque<Value> queue) {
+        for (long i = 0; i + 1 < found.getArraySize(); i += 2) {
+            Value v = found.getArrayElement(i);
+            if (knownPaths.containsKey(v)) continue;
+            String path = found.getArrayElement(i + 1).asString();
+            knownPaths.put(v, path);
+            knownObjects.put(path, v);
+            queue.add(v);
+        }
+    }
+
+    /**
+     * The model's globals and {@code roots} (JS values, each named by its label in a refusal) as JSON.
+     *
+     * @throws WorldNotKept naming the path to the first value that cannot be written
+     */
+    JsonNode write(List<String> labels, List<Object> roots) {
+        return new Writer(labels, roots).written();
+    }
+
+    /** One write: the table of objects, filled in the order they are found. */
+    private final class Writer {
+        private static final String ORIGIN = "writing the world for a snapshot";
+        private final Map<Value, Integer> ids = new HashMap<>();
+        private final ArrayNode objects = JSON.createArrayNode();
+        private final ArrayDeque<Value> queue = new ArrayDeque<>();
+        private final Map<Value, String> paths = new HashMap<>();
+        private final ObjectNode out = JSON.createObjectNode();
+
+        Writer(List<String> labels, List<Object> roots) {
+            out.set("globals", resolved(call(ORIGIN, "inspectGlobals")));
+            ArrayNode rootValues = out.putArray("roots");
+            for (int i = 0; i < roots.size(); i++) rootValues.add(resolved(call(ORIGIN, "inspectRoot", roots.get(i), labels.get(i))));
+            while (!queue.isEmpty()) {
+                Value o = queue.poll();
+                ObjectNode entry = (ObjectNode) resolved(call(ORIGIN, "inspect", o, paths.get(o)));
+                String known = knownPaths.get(o);
+                if (known != null) entry.put("known", known);
+                objects.set(ids.get(o), entry);
+            }
+            out.set("objects", objects);
+        }
+
+        JsonNode written() {
+            return out;
+        }
+
+        /** The JSON of an answer with each {$obj: n} replaced by the object's reference or built-in name. */
+        private JsonNode resolved(Value answer) {
+            if (answer.isString()) throw new WorldNotKept(answer.asString());
+            JsonNode tree;
+            try {
+                tree = JSON.readTree(answer.getArrayElement(0).asString());
+            } catch (JsonProcessingException e) {
+                throw new IllegalStateException("the world writer gave no JSON", e);
+            }
+            return replaced(tree, answer);
+        }
+
+        private JsonNode replaced(JsonNode node, Value answer) {
+            if (node.isObject() && node.has("$obj")) {
+                int n = node.get("$obj").asInt();
+                return reference(answer.getArrayElement(1 + 2L * n), answer.getArrayElement(2 + 2L * n).asString());
+            }
+            if (node.isArray()) {
+                ArrayNode a = (ArrayNode) node;
+                for (int i = 0; i < a.size(); i++) a.set(i, replaced(a.get(i), answer));
+            } else if (node.isObject()) {
+                ObjectNode o = (ObjectNode) node;
+                List<String> names = new ArrayList<>();
+                o.fieldNames().forEachRemaining(names::add);
+                for (String name : names) o.set(name, replaced(o.get(name), answer));
+            }
+            return node;
+        }
+
+        private JsonNode reference(Value v, String path) {
+            if (v.canExecute() && !knownPaths.containsKey(v) && !ids.containsKey(v)) {
+                Value member = call(ORIGIN, "builtinMember", v);
+                if (member.isNull()) throw new WorldNotKept(path + " is a function made after the init scripts ran");
+                return JSON.createObjectNode().put("$builtin", member.asString());
+            }
+            Integer id = ids.get(v);
+            if (id == null) {
+                id = objects.size();
+                ids.put(v, id);
+                objects.addNull();
+                paths.put(v, path);
+                queue.add(v);
+            }
+            return JSON.createObjectNode().put("$ref", id);
+        }
+    }
+
+    /**
+     * Rebuilds the world {@link #write} wrote, into this runtime after its init scripts ran again and
+     * {@link #rememberInitWorld()}; returns the roots.
+     *
+     * @throws WorldNotKept when the init scripts no longer make an object the snapshot names
+     */
+    List<Object> read(JsonNode world) {
+        String origin = "restoring the world of a snapshot";
+        Value known = call(origin, "newArray");
+        JsonNode objects = world.path("objects");
+        for (int i = 0; i < objects.size(); i++) {
+            JsonNode path = objects.get(i).get("known");
+            if (path == null) continue;
+            Value target = knownObjects.get(path.asText());
+            if (target == null) throw new WorldNotKept("the init scripts no longer make " + path.asText());
+            String kind = target.canExecute() ? "function" : target.hasArrayElements() ? "array" : "object";
+            if (!kind.equals(objects.get(i).path("kind").asText())) {
+                throw new WorldNotKept("the init scripts make " + path.asText() + " " + article(kind) + " now, not "
+                        + article(objects.get(i).path("kind").asText()));
+            }
+            known.setArrayElement(i, target);
+        }
+        Value roots = executor.timed(origin, 1, TimedExecutor.CALL2, graph.getMember("read"), world.toString(), known);
+        List<Object> out = new ArrayList<>((int) roots.getArraySize());
+        for (long i = 0; i < roots.getArraySize(); i++) out.add(roots.getArrayElement(i));
+        return out;
+    }
+
+    private static String article(String kind) {
+        return (kind.startsWith("a") || kind.startsWith("o") ? "an " : "a ") + kind;
+    }
+}
