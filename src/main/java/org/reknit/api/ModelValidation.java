@@ -70,6 +70,6 @@ public final class ModelValidation {
             int i = order.indexOf(d.location().file());
             return i < 0 ? Integer.MAX_VALUE : i;
         }).thenComparingInt(d -> d.location().line()).thenComparingInt(d -> d.location().column()));
-        return new LoadResult(loaded.models(), all, loaded.modelSet());
+        return new LoadResult(loaded.models(), all, loaded.modelSet(), loaded.digests());
     }
 }

@@ -43,6 +43,16 @@ public final class Decomposition<C> {
         if (stepName != null) byStep.putIfAbsent(stepName, child);
     }
 
+    /** The step names and their nodes, for a snapshot ({@link EngineState.DecompositionState}). */
+    Map<String, C> stepMap() {
+        return java.util.Collections.unmodifiableMap(byStep);
+    }
+
+    /** Restoring a snapshot: the node of a step name, as {@link #add} recorded it. */
+    void restoreStep(String stepName, C child) {
+        byStep.put(stepName, child);
+    }
+
     void insert(int index, C child) {
         children.add(index, child);
         prefixEpoch = -1;

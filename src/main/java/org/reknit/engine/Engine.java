@@ -987,6 +987,109 @@ public final class Engine {
         return new HostAnswer.Refused(n, n.taskId() + " has no recipe " + recipeId);
     }
 
+    // ---------------------------------------------------------------- snapshot
+
+    /**
+     * The engine's state as data (a session's snapshot): every node and the counters. Each node's {@code $this}
+     * and condition view are appended to {@code values}, which the caller keeps with the JavaScript world, and
+     * named by their index there.
+     *
+     * @param values receives the JavaScript values the state refers to
+     * @return the state
+     */
+    public EngineState exportState(List<Object> values) {
+        List<EngineState.NodeState> nodes = new ArrayList<>(byId.size());
+        for (Node n : byId) {
+            values.add(n.self());
+            int self = values.size() - 1;
+            int view = -1;
+            if (n.conditionView() != null) {
+                values.add(n.conditionView());
+                view = values.size() - 1;
+            }
+            nodes.add(n.exportState(stepRecipe(n), self, view));
+        }
+        EngineState.Pending p = pending == null ? null
+                : new EngineState.Pending(pending.kind(), pending.node().serial(), pending.detail());
+        return new EngineState(steps, primitivesRun, executed.stream().map(Node::serial).toList(),
+                goal == null ? -1 : goal.serial(), guide, askAboutOptionalSteps, p,
+                unexplained.stream().map(u -> new EngineState.Unexplained(u.task(), u.reason())).toList(), nodes);
+    }
+
+    /** The id of the recipe whose step {@code n} is, or null (the goal, a repair step, a script's step). */
+    private String stepRecipe(Node n) {
+        if (n.step() == null || n.parent() == null) return null;
+        for (Recipe r : models.recipesFor(n.parent().task().ref())) {
+            for (Step s : r.steps()) if (s == n.step()) return r.id();
+        }
+        throw new IllegalStateException(n.path() + ": its step belongs to no recipe of " + n.parent().taskId());
+    }
+
+    /**
+     * Takes the state {@link #exportState} gave, into this engine, which must be new (no goal): the same models,
+     * and the JavaScript values restored with the world, in the order {@code exportState} appended them. Nothing
+     * runs: no script, no hook; the next {@link #step()} goes on where the exported engine would have.
+     *
+     * @param state  what {@link #exportState} returned
+     * @param values the JavaScript values it refers to, restored
+     * @throws IllegalArgumentException when the state names a task, recipe or step the models do not have
+     */
+    public void importState(EngineState state, List<Object> values) {
+        if (goal != null || byId.size() != 1) throw new IllegalStateException("the engine has started already");
+        if (state.nodes().isEmpty() || state.nodes().get(0).serial() != 0) {
+            throw new IllegalArgumentException("the state has no agenda");
+        }
+        precompileScripts();
+        for (EngineState.NodeState s : state.nodes().subList(1, state.nodes().size())) {
+            if (s.serial() != byId.size() || s.parent() < 0 || s.parent() >= byId.size()) {
+                throw new IllegalArgumentException("node " + s.serial() + " is out of order");
+            }
+            Node parent = byId.get(s.parent());
+            Step step = stepOf(parent, s);
+            TaskClass task = s.task().modelUri().equals("urn:reknit:any") && step != null ? placeholder(step) : models.task(s.task());
+            if (task == null) throw new IllegalArgumentException("the models have no task " + s.task().qualified());
+            byId.add(new Node(s.serial(), task, parent, s.stepName(), step, values.get(s.self()), s.optional(), s.repair(), epoch));
+        }
+        for (EngineState.NodeState s : state.nodes()) {
+            Node n = byId.get(s.serial());
+            java.util.function.Function<String, Recipe> recipes = id -> recipe(n.task(), id);
+            if (s.serial() == 0) {
+                // The agenda's task is not in the models; its decomposition lists the top-level goals.
+                n.importState(s, byId::get, id -> { throw new IllegalArgumentException("the agenda has no recipes"); },
+                        null);
+                continue;
+            }
+            n.importState(s, byId::get, recipes, s.view() < 0 ? null : values.get(s.view()));
+        }
+        serials = byId.size();
+        steps = state.steps();
+        primitivesRun = state.primitivesRun();
+        for (int serial : state.executed()) executed.add(byId.get(serial));
+        goal = state.goal() < 0 ? null : byId.get(state.goal());
+        guide = state.guide();
+        askAboutOptionalSteps = state.askAboutOptionalSteps();
+        pending = state.pending() == null ? null
+                : new Breakdown(state.pending().kind(), byId.get(state.pending().node()), state.pending().detail());
+        for (EngineState.Unexplained u : state.unexplained()) unexplained.add(new DoneResult.Unexplained(u.task(), u.reason()));
+        epoch.bump();
+        forgetResume();
+    }
+
+    private Step stepOf(Node parent, EngineState.NodeState s) {
+        if (s.stepRecipe() == null) return null;
+        Recipe r = recipe(parent.task(), s.stepRecipe());
+        String name = s.stepName() == null ? "" : s.stepName();
+        int copy = name.indexOf('$');
+        String stepName = copy < 0 ? name : name.substring(0, copy);
+        for (Step step : r.steps()) if (step.name().equals(stepName)) return step;
+        throw new IllegalArgumentException("the recipe " + r.id() + " has no step " + stepName);
+    }
+
+    private Recipe recipe(TaskClass task, String id) {
+        for (Recipe r : models.recipesFor(task.ref())) if (r.id().equals(id)) return r;
+        throw new IllegalArgumentException("the models have no recipe " + id + " for " + task.id());
+    }
+
     // ---------------------------------------------------------------- nodes
 
     private Node newNode(TaskClass task, Node parent, String stepName, Step step, boolean optional) {

@@ -449,6 +449,73 @@ public final class Node {
         return d;
     }
 
+    // ---------------------------------------------------------------- snapshot (EngineState)
+
+    /** The view its conditions see after an occurrence with modified inputs, or null (for a snapshot). */
+    Object conditionView() { return conditionView; }
+
+    /** This node's facts as data; {@code self} and {@code view} index the JavaScript values the caller keeps. */
+    EngineState.NodeState exportState(String stepRecipe, int self, int view) {
+        Map<Condition.Kind, Truth> conditions = new EnumMap<>(Condition.Kind.class);
+        conditions.putAll(evaluated);
+        List<EngineState.Applicability> applied = new ArrayList<>();
+        applicability.forEach((r, t) -> applied.add(new EngineState.Applicability(r.id(), t)));
+        List<EngineState.DecompositionState> past = new ArrayList<>();
+        for (Decomposition<Node> d : history) past.add(exportDecomposition(d));
+        return new EngineState.NodeState(serial, task.ref(), parent == null ? -1 : parent.serial, stepRecipe, stepName,
+                optional, repair, self, view, occurred, verdict, complete, superseded, retried, passed, inapplicable,
+                beforeFired, accepted, authorized, failedAttempts, resumedByRepair,
+                decomposition == null ? null : exportDecomposition(decomposition), past,
+                triedRecipes.stream().map(Recipe::id).sorted().toList(), List.copyOf(setUpward),
+                predecessors.stream().map(Node::serial).toList(), chained, firstCopy == null ? -1 : firstCopy.serial,
+                conditions, applied);
+    }
+
+    private static EngineState.DecompositionState exportDecomposition(Decomposition<Node> d) {
+        Map<String, Integer> steps = new LinkedHashMap<>();
+        d.stepMap().forEach((name, n) -> steps.put(name, n.serial));
+        return new EngineState.DecompositionState(d.recipe() == null ? null : d.recipe().id(),
+                d.children().stream().map(Node::serial).toList(), steps);
+    }
+
+    /**
+     * Takes the facts of a snapshot (the node was made with its task, parent, step and {@code $this}); every node
+     * of the snapshot exists already, so that {@code nodes} finds decompositions' children and predecessors.
+     */
+    void importState(EngineState.NodeState s, java.util.function.IntFunction<Node> nodes,
+                     java.util.function.Function<String, Recipe> recipes, Object view) {
+        occurred = s.occurred();
+        verdict = s.verdict();
+        complete = s.complete();
+        superseded = s.superseded();
+        retried = s.retried();
+        passed = s.passed();
+        inapplicable = s.inapplicable();
+        beforeFired = s.beforeFired();
+        accepted = s.accepted();
+        authorized = s.authorized();
+        failedAttempts = s.failedAttempts();
+        resumedByRepair = s.resumedByRepair();
+        decomposition = s.decomposition() == null ? null : importDecomposition(s.decomposition(), nodes, recipes);
+        for (EngineState.DecompositionState d : s.history()) history.add(importDecomposition(d, nodes, recipes));
+        for (String id : s.triedRecipes()) triedRecipes.add(recipes.apply(id));
+        setUpward.addAll(s.setUpward());
+        for (int p : s.predecessors()) predecessors.add(nodes.apply(p));
+        chained = s.chained();
+        firstCopy = s.firstCopy() < 0 ? null : nodes.apply(s.firstCopy());
+        conditionView = view;
+        evaluated.putAll(s.evaluated());
+        for (EngineState.Applicability a : s.applicability()) applicability.put(recipes.apply(a.recipe()), a.value());
+    }
+
+    private static Decomposition<Node> importDecomposition(EngineState.DecompositionState s,
+            java.util.function.IntFunction<Node> nodes, java.util.function.Function<String, Recipe> recipes) {
+        Decomposition<Node> d = new Decomposition<>(s.recipe() == null ? null : recipes.apply(s.recipe()));
+        for (int c : s.children()) d.add(null, nodes.apply(c));
+        s.steps().forEach((name, c) -> d.restoreStep(name, nodes.apply(c)));
+        return d;
+    }
+
     @Override
     public String toString() {
         return path() + "[" + status().label() + "]";

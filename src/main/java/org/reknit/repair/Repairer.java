@@ -47,6 +47,8 @@ public final class Repairer {
     private final EventStream events;
     private final List<RepairAttempt> attempts = new ArrayList<>();
     private int repairsDone;
+    /** Repair attempts made before a snapshot this repairer was restored from: numbering goes on after them. */
+    private int earlierAttempts;
 
     public Repairer(Engine engine, Planner planner, RepairOptions options) {
         this.engine = engine;
@@ -67,6 +69,31 @@ public final class Repairer {
         return List.copyOf(attempts);
     }
 
+    /**
+     * What a snapshot keeps of the repair bookkeeping: the attempts made (their number goes on) and the repairs
+     * done (bounded by maxRepairs). The nesting of a repair is read off the tree's repair steps.
+     *
+     * @param attempts    repair attempts made, successful or not
+     * @param repairsDone repairs that spliced a plan
+     */
+    public record Progress(int attempts, int repairsDone) { }
+
+    /** @return the attempts and repairs made so far, including those before a restore */
+    public Progress progress() {
+        return new Progress(earlierAttempts + attempts.size(), repairsDone);
+    }
+
+    /**
+     * Goes on from a snapshot: before any repair of this repairer, the counts of the run that was snapshot.
+     *
+     * @param earlier what {@link #progress()} said in that run
+     */
+    public void resumeFrom(Progress earlier) {
+        if (!attempts.isEmpty()) throw new IllegalStateException("this repairer has made repairs already");
+        earlierAttempts = earlier.attempts();
+        repairsDone = earlier.repairsDone();
+    }
+
     public WorldOperators operators() {
         return operators;
     }
@@ -74,7 +101,7 @@ public final class Repairer {
     /** Tries to repair; on success the tree holds the plan and the engine can go on stepping. */
     public RepairAttempt repair(Breakdown b) {
         long start = System.nanoTime();
-        int number = attempts.size() + 1;
+        int number = earlierAttempts + attempts.size() + 1;
         Node broken = b.node();
         int nesting = nesting(broken);
         events.emit(new RepairEvents.RepairStarted(number, b.kind(), broken.ref(), nesting + 1));

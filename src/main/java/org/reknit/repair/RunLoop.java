@@ -13,6 +13,14 @@ public final class RunLoop {
     private final Engine engine;
     private final Repairer repairer;
 
+    /** The engine steps the last {@link #run(int)} took. */
+    private int lastSteps;
+
+    /** @return how many engine steps the last run took (a host's step bound counts the same steps) */
+    public int lastSteps() {
+        return lastSteps;
+    }
+
     public RunLoop(Engine engine, Repairer repairer) {
         this.engine = engine;
         this.repairer = repairer;
@@ -27,8 +35,25 @@ public final class RunLoop {
 
     /** Runs the started goal to its end. */
     public End run() {
+        return run(Integer.MAX_VALUE);
+    }
+
+    /**
+     * Runs the started goal to its end, or until {@code maxSteps} engine steps were taken: then the run ends
+     * {@link RunOutcome#PAUSED}, after the repair of a breakdown the last step found, and {@code run} again goes on
+     * exactly as if it had not stopped. A snapshot is taken at such a point.
+     *
+     * @param maxSteps how many engine steps ({@link Engine#step()} calls) this call may take
+     * @return how the run ended, or that it paused
+     */
+    public End run(int maxSteps) {
+        int taken = 0;
         while (true) {
-            StepResult r = engine.runUntilStopped();
+            if (taken >= maxSteps) return new End(RunOutcome.PAUSED, "paused after " + taken + " engine steps");
+            StepResult r = engine.step();
+            taken++;
+            lastSteps = taken;
+            if (r instanceof StepResult.Executed || r instanceof StepResult.Progressed) continue;
             if (r instanceof StepResult.Finished f) {
                 return f.achieved() ? new End(RunOutcome.SUCCEEDED, null)
                         : new End(RunOutcome.FAILED, "the goal " + engine.goal().taskId() + " failed");

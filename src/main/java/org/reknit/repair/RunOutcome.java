@@ -11,7 +11,12 @@ public enum RunOutcome {
     /** A breakdown that repair could not mend ended the run. */
     UNREPAIRED,
     /** The next move is someone else's (a user's task, an input, a recipe choice): the run waits for it. */
-    WAITING;
+    WAITING,
+    /**
+     * The run stopped at a step bound its host set ({@link RunLoop#run(int)}), to be taken up later (a snapshot
+     * point): not an end, so never the outcome of a report.
+     */
+    PAUSED;
 
     /** The report's word: {@code succeeded}, {@code failed}, {@code unrepaired}, {@code waiting}. */
     public String label() {
