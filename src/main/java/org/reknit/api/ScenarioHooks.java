@@ -25,6 +25,20 @@ final class ScenarioHooks implements EngineHooks {
         this.remaining = scenarioEvents.stream().mapToInt(ScenarioEvent::times).toArray();
     }
 
+    /** How often each event may still fire, in the scenario's order (for a snapshot). */
+    List<Integer> remaining() {
+        return java.util.Arrays.stream(remaining).boxed().toList();
+    }
+
+    /** Goes on from a snapshot: each event may fire as often as it still could then. */
+    void resumeFrom(List<Integer> left) {
+        if (left.size() != remaining.length) {
+            throw new IllegalArgumentException("the snapshot counts " + left.size() + " scenario events; the scenario has "
+                    + remaining.length);
+        }
+        for (int i = 0; i < remaining.length; i++) remaining[i] = left.get(i);
+    }
+
     @Override
     public boolean before(Node node) {
         return fire(ScenarioEvent.Trigger.BEFORE, node, 0);

@@ -57,9 +57,14 @@ public final class Session implements AutoCloseable {
     private final Engine engine;
     private final Repairer repairer;
     private final long loadMicros;
+    private final ScenarioHooks hooks;
+    private final UserTurns turns;
+    /** Breakdowns of the run before the snapshot this session was restored from; the repairer has the rest. */
+    private final List<RunReport.BreakdownReport> earlierBreakdowns = new ArrayList<>();
+    private long stepsTaken;
     private Node goal;
 
-    private Session(LoadResult models, Scenario scenario, RunOptions options, Planner planner) {
+    private Session(LoadResult models, Scenario scenario, RunOptions options, Planner planner, SessionSnapshot from) {
         long start = System.nanoTime();
         this.models = models;
         this.scenario = scenario;
@@ -69,10 +74,22 @@ public final class Session implements AutoCloseable {
         try {
             this.engine = new Engine(models.modelSet(), runtime, events, options.engine());
             runInitScripts();
+            runtime.rememberInitWorld();
             this.repairer = new Repairer(engine, planner, repairOptions(scenario, options));
-            engine.setHooks(new ScenarioHooks(scenario, runtime, events));
-            start();
+            this.hooks = new ScenarioHooks(scenario, runtime, events);
+            engine.setHooks(hooks);
+            this.turns = new UserTurns(engine, scenario.turns());
+            if (from == null) start();
+            else SessionRestore.into(from, engine, runtime, repairer, hooks, turns, report, earlierBreakdowns);
+            if (from != null) {
+                goal = engine.goal();
+                stepsTaken = from.stepsTaken();
+            }
         } catch (ScriptFailure f) {
+            if (from != null) {
+                runtime.close();
+                throw new SnapshotException("the snapshot could not be restored: " + f.describe());
+            }
             // An init script left a value behind (a getter, a Proxy, a frozen object) that setting up the goal touched.
             runtime.close();
             throw new RunSetupException(scenario.goalLocation() + ": the goal could not be started: " + f.describe());
@@ -111,7 +128,65 @@ public final class Session implements AutoCloseable {
      */
     public static Session open(LoadResult models, Scenario scenario, RunOptions options, Planner planner) {
         if (!models.ok()) throw new RunSetupException("the models have errors: " + models.errors().get(0));
-        return new Session(models, scenario, options, planner);
+        return new Session(models, scenario, options, planner, null);
+    }
+
+    /**
+     * Goes on from a snapshot in a fresh session, in this JVM or another (docs/SESSIONS.md, "Snapshot and
+     * restore"): the init scripts run again (they make the world's constructors and functions), then the world,
+     * the tree, the repair bookkeeping and the scenario's progress are those of the snapshot. No grounding script,
+     * input or scenario event runs again; {@link #run()} goes on as the snapshot session would have.
+     *
+     * @param models   the models the snapshot belongs to, loaded without errors
+     * @param snapshot what {@link #snapshot()} gave
+     * @param options  trust, time budget and repair overrides (only the person running decides trust, as ever)
+     * @return a session at the snapshot's point
+     * @throws SnapshotException when the models are not those of the snapshot (each file's digest), or the snapshot
+     *                           names what the models or their init scripts no longer make
+     */
+    public static Session restore(LoadResult models, SessionSnapshot snapshot, RunOptions options) {
+        return restore(models, snapshot, options, new PrologStripsPlanner());
+    }
+
+    /**
+     * As {@link #restore(LoadResult, SessionSnapshot, RunOptions)}, with a planner of your choice (it is not closed).
+     *
+     * @param models   the models the snapshot belongs to, loaded without errors
+     * @param snapshot what {@link #snapshot()} gave
+     * @param options  trust, time budget and repair overrides
+     * @param planner  the planner repair calls
+     * @return a session at the snapshot's point
+     * @throws SnapshotException when the models are not those of the snapshot, or the snapshot cannot be restored
+     */
+    public static Session restore(LoadResult models, SessionSnapshot snapshot, RunOptions options, Planner planner) {
+        if (!models.ok()) throw new RunSetupException("the models have errors: " + models.errors().get(0));
+        SessionRestore.checkModels(models, snapshot);
+        return new Session(models, snapshot.scenario(), options, planner, snapshot);
+    }
+
+    /**
+     * The whole state of this session between two steps (docs/SESSIONS.md, "Snapshot and restore"): the tree, the
+     * JavaScript world, repair bookkeeping, the scenario's progress and the report so far. Take it when the session
+     * is not running (after {@link #runSteps}, or before {@link #run()}).
+     *
+     * @return the snapshot; write it with {@link SessionSnapshot#write}
+     * @throws SnapshotException naming the path to a value a snapshot cannot keep (a function made at run time, a
+     *                           getter, a Java object under trust, ...)
+     */
+    public SessionSnapshot snapshot() {
+        boolean entered = runtime.confinement().enter();
+        try {
+            return SessionRestore.snapshot(models, scenario, engine, runtime, repairer, hooks.remaining(), turns.taken(),
+                    stepsTaken, report, allBreakdowns());
+        } finally {
+            runtime.confinement().leave(entered);
+        }
+    }
+
+    private List<RunReport.BreakdownReport> allBreakdowns() {
+        List<RunReport.BreakdownReport> all = new ArrayList<>(earlierBreakdowns);
+        all.addAll(ReportBuilder.breakdowns(repairer.attempts()));
+        return all;
     }
 
     /**
@@ -205,27 +280,50 @@ public final class Session implements AutoCloseable {
      * @return the report of the run
      */
     public RunReport run() {
+        return runSteps(Integer.MAX_VALUE).orElseThrow();
+    }
+
+    /**
+     * Runs as {@link #run()} does, but at most {@code maxSteps} engine steps: a point to take a {@link #snapshot()}
+     * at. A later {@code run} or {@code runSteps} goes on exactly as an uninterrupted run would (a breakdown the
+     * last step found is repaired before it stops).
+     *
+     * @param maxSteps how many engine steps this call may take
+     * @return the report when the run ended, empty when it stopped at the bound
+     */
+    public java.util.Optional<RunReport> runSteps(int maxSteps) {
         boolean entered = runtime.confinement().enter();
         try {
-            return runOnOneThread();
+            return java.util.Optional.ofNullable(runOnOneThread(maxSteps));
         } finally {
             runtime.confinement().leave(entered);
         }
     }
 
-    private RunReport runOnOneThread() {
+    /** @return the engine steps this session took, over every run (and before the snapshot it was restored from) */
+    public long stepsTaken() {
+        return stepsTaken;
+    }
+
+    /** The report, or null when the run paused at {@code maxSteps}. */
+    private RunReport runOnOneThread(int maxSteps) {
         long start = System.nanoTime();
         runtime.startRunClock();
         RunLoop.End end;
         RunBudget.Kind stoppedBy = null;
+        RunLoop loop = new RunLoop(engine, repairer);
+        int left = maxSteps;
         try {
-            RunLoop loop = new RunLoop(engine, repairer);
-            UserTurns turns = new UserTurns(engine, scenario.turns());
-            end = loop.run();
+            end = loop.run(left);
+            left -= loop.lastSteps();
+            stepsTaken += loop.lastSteps();
             // A dialogue model waits for its user: the scenario's turns stand in for them, one at each wait.
             while (end.outcome() == RunOutcome.WAITING && turns.hasMore() && turns.take(end.awaiting())) {
-                end = loop.run();
+                end = loop.run(left);
+                left -= loop.lastSteps();
+                stepsTaken += loop.lastSteps();
             }
+            if (end.outcome() == RunOutcome.PAUSED) return null;
         } catch (RunBudgetSpent b) {
             end = new RunLoop.End(RunOutcome.FAILED, "stopped: " + b.getMessage());
             stoppedBy = b.kind();
@@ -238,7 +336,7 @@ public final class Session implements AutoCloseable {
         long runMicros = (System.nanoTime() - start) / 1000;
         String modelName = models.models().isEmpty() ? null : models.models().get(models.models().size() - 1).file();
         return new RunReport(modelName, scenario.fileName(), goal.taskId(), end.outcome(), end.reason(), report.executed,
-                ReportBuilder.breakdowns(repairer.attempts()), report.scriptErrors, ReportBuilder.tree(goal),
+                allBreakdowns(), report.scriptErrors, ReportBuilder.tree(goal),
                 new RunReport.Timing(loadMicros, runMicros), stoppedBy);
     }
 

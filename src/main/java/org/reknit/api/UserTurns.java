@@ -34,9 +34,21 @@ final class UserTurns {
         this.runtime = engine.runtime();
         this.events = engine.events();
         this.left = new ArrayDeque<>(turns);
+        this.total = turns.size();
     }
 
+    private final int total;
+
     boolean hasMore() { return !left.isEmpty(); }
+
+    /** How many of the scenario's turns were taken (for a snapshot). */
+    int taken() { return total - left.size(); }
+
+    /** Goes on from a snapshot: the first {@code n} turns were taken before it. */
+    void skip(int n) {
+        if (n < 0 || n > left.size()) throw new IllegalArgumentException("the snapshot took " + n + " user turns; the scenario has " + total);
+        for (int i = 0; i < n; i++) left.pop();
+    }
 
     /** Takes the turns that can be taken now, given what the run waits on; false if none applied. */
     boolean take(Node awaiting) {
