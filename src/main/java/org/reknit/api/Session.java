@@ -62,12 +62,15 @@ public final class Session implements AutoCloseable {
     /** Breakdowns of the run before the snapshot this session was restored from; the repairer has the rest. */
     private final List<RunReport.BreakdownReport> earlierBreakdowns = new ArrayList<>();
     private long stepsTaken;
+    /** The scenario as this session runs it (repair settings the options override included), for a snapshot. */
+    private final Scenario asRun;
     private Node goal;
 
     private Session(LoadResult models, Scenario scenario, RunOptions options, Planner planner, SessionSnapshot from) {
         long start = System.nanoTime();
         this.models = models;
         this.scenario = scenario;
+        this.asRun = options.repairOverride() == null ? scenario : scenario.withRepair(options.repairOverride());
         this.runtime = new GraalScriptRuntime(new ScriptPolicy(trusted(scenario, options), options.scriptTimeout(),
                 options.budget()));
         this.report = new ReportBuilder(events);
@@ -176,7 +179,7 @@ public final class Session implements AutoCloseable {
     public SessionSnapshot snapshot() {
         boolean entered = runtime.confinement().enter();
         try {
-            return SessionRestore.snapshot(models, scenario, engine, runtime, repairer, hooks.remaining(), turns.taken(),
+            return SessionRestore.snapshot(models, asRun, engine, runtime, repairer, hooks.remaining(), turns.taken(),
                     stepsTaken, report, allBreakdowns());
         } finally {
             runtime.confinement().leave(entered);

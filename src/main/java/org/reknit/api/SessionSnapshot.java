@@ -53,6 +53,23 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
             .enable(SerializationFeature.INDENT_OUTPUT)
             .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES);
 
+    /**
+     * Copies the lists, so that a snapshot does not change after it is made.
+     *
+     * @param format          {@link #FORMAT}
+     * @param version         {@link #VERSION}
+     * @param models          the models, in load order, with their digests
+     * @param scenario        the scenario as the session ran it
+     * @param engine          the task tree and the engine's counters
+     * @param world           the JavaScript world as a table of objects
+     * @param repair          repair attempts and repairs made
+     * @param eventsRemaining how often each scenario event may still fire
+     * @param turnsTaken      how many user turns were taken
+     * @param stepsTaken      engine steps taken
+     * @param executed        the report's primitives so far
+     * @param scriptErrors    the report's script errors so far
+     * @param breakdowns      the report's breakdowns so far
+     */
     public SessionSnapshot {
         models = List.copyOf(models);
         eventsRemaining = List.copyOf(eventsRemaining);

@@ -17,6 +17,7 @@ import picocli.CommandLine.Spec;
                 CommandLine.HelpCommand.class,
                 ValidateCommand.class,
                 RunCommand.class,
+                ResumeCommand.class,
                 ExperimentCommand.class,
                 PlotCommand.class,
                 ConsoleCommand.class,

@@ -108,6 +108,11 @@ public final class RunCommand implements Callable<Integer> {
     @Option(names = {"-v", "--verbose"}, description = "Also trace every condition evaluated and every decomposition.")
     boolean verbose;
 
+    @Option(names = "--save-at", arity = "2", paramLabel = "N FILE",
+            description = "Stop after N engine steps and write the session's snapshot to FILE (exit 0; reknit resume FILE "
+                    + "goes on). A run that ends before step N reports as usual and writes nothing.")
+    List<String> saveAt;
+
     @Option(names = "--tree", paramLabel = "FILE",
             description = "Also draw the final tree (FILE.svg, or FILE.dot for Graphviz), or the whole run as one offline "
                     + "page (FILE.html: the timeline, and each breakdown with its trees, state, candidates, planner calls).")
@@ -158,8 +163,10 @@ public final class RunCommand implements Callable<Integer> {
             return ExitCodes.BAD_INPUT;
         }
         RunOptions options;
+        SaveAt save;
         try {
             options = options(scenario);
+            save = SaveAt.of(saveAt);
         } catch (IllegalArgumentException e) {
             err.println("reknit run: " + e.getMessage());
             return ExitCodes.BAD_INPUT;
@@ -184,10 +191,14 @@ public final class RunCommand implements Callable<Integer> {
             try (BreakdownJournal j = journal == null ? null : new BreakdownJournal(session,
                     Repairer.mergedWorld(loaded.models()), models.get(models.size() - 1).toString(), scenario.fileName(), journal)) {
                 if (j != null) session.subscribe(j);
-                report = session.run();
+                report = save == null ? session.run() : save.run(session, err);
             } catch (java.io.IOException e) {
                 err.println("reknit run: cannot write the journal " + journal + ": " + e.getMessage());
                 return ExitCodes.BAD_INPUT;
+            }
+            if (report == null) {
+                save.saved(session, json, out);
+                return ExitCodes.OK;
             }
             if (treeFile != null) {
                 try {
@@ -198,18 +209,7 @@ public final class RunCommand implements Callable<Integer> {
                     return ExitCodes.BAD_INPUT;
                 }
             }
-            if (json) {
-                out.println(toJson(report));
-            } else {
-                out.println();
-                out.print(session.tree());
-                out.println();
-                out.println("outcome: " + report.outcome() + (report.reason() == null ? "" : " - " + report.reason()));
-                out.println("executed: " + String.join(", ", report.executed()));
-                long repaired = report.breakdowns().stream().filter(RunReport.BreakdownReport::repaired).count();
-                out.println("breakdowns: " + report.breakdowns().size() + ", repaired: " + repaired);
-            }
-            return report.achieved() ? ExitCodes.OK : ExitCodes.GOAL_NOT_ACHIEVED;
+            return ReportOutput.print(report, session, json, out);
         } catch (RunSetupException e) {
             err.println(e.getMessage());
             return ExitCodes.BAD_INPUT;

@@ -339,16 +339,28 @@ final class WorldGraph {
         return executor.timed(origin, 1, TimedExecutor.EXECUTE, graph.getMember(function), arguments, null);
     }
 
-    /** Notes what the init scripts made: every object reachable from the model's globals, by the first path found. */
+    /** Why the walk after the init scripts stopped early (a Proxy's trap threw, say), or null. */
+    private String walkProblem;
+
+    /**
+     * Notes what the init scripts made: every object reachable from the model's globals, by the first path found.
+     * A world that cannot be walked (a trap that throws or loops) does not stop the run: the walk stops at the first
+     * failure, and a snapshot of this session is refused then, saying why.
+     */
     void rememberInitWorld() {
         knownPaths.clear();
         knownObjects.clear();
+        walkProblem = null;
         String origin = "remembering the world the init scripts made";
         ArrayDeque<Value> queue = new ArrayDeque<>();
-        visit(call(origin, "globalRoots"), queue);
-        while (!queue.isEmpty()) {
-            Value o = queue.poll();
-            visit(call(origin, "children", o, knownPaths.get(o)), queue);
+        try {
+            visit(call(origin, "globalRoots"), queue);
+            while (!queue.isEmpty()) {
+                Value o = queue.poll();
+                visit(call(origin, "children", o, knownPaths.get(o)), queue);
+            }
+        } catch (ScriptFailure f) {
+            walkProblem = f.getMessage();
         }
     }
 
@@ -369,7 +381,12 @@ final class WorldGraph {
      * @throws WorldNotKept naming the path to the first value that cannot be written
      */
     JsonNode write(List<String> labels, List<Object> roots) {
-        return new Writer(labels, roots).written();
+        if (walkProblem != null) throw new WorldNotKept("the world the init scripts made could not be walked: " + walkProblem);
+        try {
+            return new Writer(labels, roots).written();
+        } catch (ScriptFailure f) {
+            throw new WorldNotKept("the world could not be read: " + f.getMessage());
+        }
     }
 
     /** One write: the table of objects, filled in the order they are found. */

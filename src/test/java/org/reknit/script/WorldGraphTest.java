@@ -105,6 +105,16 @@ class WorldGraphTest {
     }
 
     @Test
+    void aWorldThatCannotBeWalkedDoesNotStopTheRunButItsSnapshotIsRefused() {
+        try (GraalScriptRuntime js = started("var world = { hidden: new Proxy({}, { ownKeys: function () { throw new Error('no keys'); } }) };")) {
+            assertEquals(1.0, js.toJava(js.evalGlobal("1", "still usable")));
+            WorldNotKept refused = assertThrows(WorldNotKept.class, () -> js.saveWorld(List.of(), List.of()));
+            assertTrue(refused.getMessage().startsWith("the world the init scripts made could not be walked: "), refused.getMessage());
+            assertTrue(refused.getMessage().contains("no keys"), refused.getMessage());
+        }
+    }
+
+    @Test
     void javaObjectsOfTrustedScriptsAreRefused() {
         try (GraalScriptRuntime js = new GraalScriptRuntime(ScriptPolicy.trusting())) {
             js.runGlobal("var world = { ok: 1 };", "init");
