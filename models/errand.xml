@@ -2,9 +2,9 @@
 <!-- A dialogue model with repair: a robot delivers a parcel into an office for a person who holds the key.
      The office door is locked, so Enter's precondition is false when the robot gets there: a breakdown.
      The repair's plan is unlock(door), open(door); Unlock is the person's (its external is true: the Guide
-     asks them to do it; its script only simulates their act in the world, for the console's execute) and
-     Open the robot's (the Guide proposes to do it). See docs/INTERACTION.md
-     and models/errand.console (the golden transcript). -->
+     asks them to do it; its script simulates their act in the model's world, and errand.properties says so
+     with Unlock@simulated, so the person's done runs it) and Open the robot's (the Guide proposes to do
+     it). See docs/INTERACTION.md and models/errand.console (the golden transcript). -->
 <taskModel about="urn:reknit:examples:errand"
            xmlns="http://www.cs.wpi.edu/~rich/cetask/cea-2018-ext"
            xmlns:s="urn:reknit:symbolic:1">
@@ -45,7 +45,8 @@
     <script>world.robot.carrying = false;</script>
   </task>
 
-  <!-- The person's: external is true, so the Guide never offers to do it. -->
+  <!-- The person's: external is true, so the Guide never offers to do it; the script is what their act
+       does to the model's world (Unlock@simulated in errand.properties). -->
   <task id="Unlock">
     <input name="door" type="Door"/>
     <precondition s:strips="locked(?door)">$this.door.locked</precondition>

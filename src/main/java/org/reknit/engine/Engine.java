@@ -776,9 +776,11 @@ public final class Engine {
             return u;
         }
         for (Map.Entry<String, Object> e : slots.entrySet()) runtime.put(n.self(), e.getKey(), e.getValue());
+        // A script that simulates the person's act in the model's world (Task@simulated) runs, as the dialogue's done.
+        String failure = Boolean.TRUE.equals(properties.flag(n.task().id() + "@simulated")) ? occurrences.ground(n).failure() : null;
         occurrences.occur(n);
         events.emit(new EngineEvents.DoneByOther(n.ref()));
-        occurrences.judge(n, false);
+        occurrences.judge(n, failure != null);
         finished(n, n.verdict() == Verdict.FAILURE ? "its postcondition is false" : null);
         if (n.verdict() == Verdict.FAILURE) {
             if (afterFailure(n, BreakdownKind.POSTCONDITION) instanceof Found.Stuck s) pending = s.breakdown();

@@ -278,13 +278,17 @@ public final class Interaction implements AutoCloseable {
 
     /**
      * The user did a task ({@code name} null: the one proposed), with slot values ({@code success} among
-     * them if given). A live plan that matches receives it; otherwise it is unexplained.
+     * them if given). A live plan that matches receives it; otherwise it is unexplained. As in CETask the
+     * task's grounding script does not run (the person acted in the world, the host keeps the world's
+     * values), unless the model says the script simulates the person's act ({@code Task@simulated=true}).
      *
      * @param name  the task's id, or null for the task proposed
      * @param slots slot values of the occurrence
      * @return the turn: {@code DONE}, {@code UNEXPLAINED}, or {@code IGNORED} (an input undefined)
      */
     public Turn done(String name, Map<String, ?> slots) {
+        // As CETask, the user's act is reported, not run; only a task whose script simulates the act in the
+        // model's world (Task@simulated=true) runs it, so the world learns what the person did.
         return userOccurrence("done", name, slots, false);
     }
 
@@ -313,7 +317,7 @@ public final class Interaction implements AutoCloseable {
             Turn.Kind kind;
             if (match != null) {
                 tree.copyInto(match, occurrence);
-                String failure = engine.occur(match, true, runScript);
+                String failure = engine.occur(match, true, runScript || tree.simulated(match));
                 if (failure != null) say(new Reply.Warning("The script of " + t.id() + " failed: " + failure));
                 tree.checkAchieved(match);
                 afterOccurrence(match, failure);

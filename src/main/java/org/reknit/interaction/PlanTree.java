@@ -141,6 +141,14 @@ final class PlanTree {
         return engine.models().recipesFor(t.ref()).isEmpty() && properties.get(t.id() + "@decomposition") == null;
     }
 
+    /**
+     * {@code Task@simulated=true}: the task's grounding script simulates the act in the model's world (a
+     * person's act, in a world the host does not observe), so the user's {@code done} runs it as {@code execute} does.
+     */
+    boolean simulated(Node n) {
+        return Boolean.TRUE.equals(properties.flag(n.task().id() + "@simulated")) && engine.hasGroundingScript(n.task());
+    }
+
     boolean isDecomposed(Node n) { return n.decomposition() != null; }
 
     /** CETask's success slot: true, false, or null while undecided. */

@@ -38,7 +38,7 @@ class RepairInInteractionTest {
             assertEquals("Unlock", user.task().taskId());
             assertTrue(user.task().isRepairStep(), "the user is asked to do the plan's step");
 
-            Advice open = i.execute(null, Map.of()).advice().orElseThrow();
+            Advice open = i.done(null, Map.of()).advice().orElseThrow();
             Advice.ProposeExecute system = assertInstanceOf(Advice.ProposeExecute.class, open);
             assertEquals("Open", system.task().taskId());
             assertTrue(system.task().isRepairStep());
