@@ -174,11 +174,8 @@ final class ConsoleLanguage {
             for (Diagnostic d : result.errors()) out.println("WARNING: " + d);
             return;
         }
-        if (!interaction.tops().isEmpty()) out.println("WARNING: loading a model starts a new session: the current tasks are dropped");
-        Interaction next = open(result);
-        next.setVerbose(verbose);
-        interaction.close();
-        interaction = next;
+        // As CETask: the model joins the running session; the tasks, the focus and the global scope stay.
+        interaction.load(result);
         loaded.add(file);
         if (verbose) {
             TaskModel m = result.models().get(result.models().size() - 1);

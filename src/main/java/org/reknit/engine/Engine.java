@@ -29,15 +29,16 @@ public final class Engine {
     private static final TaskClass AGENDA_TASK = new TaskClass(new TaskRef("urn:reknit:agenda", "(agenda)"),
             List.of(), List.of(), null, null, List.of(), List.of(), List.of(), Map.of(), SourceLocation.UNKNOWN);
 
-    private final ModelSet models;
+    /** The models and what is derived from them; a dialogue may load more models ({@link #addModels}). */
+    private ModelSet models;
     private final ScriptRuntime runtime;
     private final EventStream events;
     private final EngineOptions options;
-    private final ConditionEvaluator conditions;
+    private ConditionEvaluator conditions;
     private final BindingPropagator bindings;
-    private final Occurrences occurrences;
-    private final ModelProperties properties;
-    private final RecipeChooser recipes;
+    private Occurrences occurrences;
+    private ModelProperties properties;
+    private RecipeChooser recipes;
     /** A breakdown found while the host drove the engine ({@link #done}); the next step reports it. */
     private Breakdown pending;
     private EngineHooks hooks = EngineHooks.NONE;
@@ -54,21 +55,48 @@ public final class Engine {
     private Node at;
 
     public Engine(ModelSet models, ScriptRuntime runtime, EventStream events, EngineOptions options) {
-        this.models = models;
         this.runtime = runtime;
         this.events = events;
         this.options = options;
-        this.properties = new ModelProperties(models);
-        this.conditions = new ConditionEvaluator(runtime, events, properties);
-        this.recipes = new RecipeChooser(conditions, properties);
         this.bindings = new BindingPropagator(runtime, events);
-        this.occurrences = new Occurrences(runtime, events, conditions, bindings, new GroundingScripts(models, options));
+        useModels(models);
         this.agenda = new Node(serials++, AGENDA_TASK, null, null, null, runtime.newObject(), false, null, epoch);
         byId.add(agenda);
         this.agenda.decompose(new Decomposition<>(null));
     }
 
     public ModelSet models() { return models; }
+
+    private void useModels(ModelSet models) {
+        this.models = models;
+        this.properties = new ModelProperties(models);
+        this.conditions = new ConditionEvaluator(runtime, events, properties);
+        this.recipes = new RecipeChooser(conditions, properties);
+        this.occurrences = new Occurrences(runtime, events, conditions, bindings, new GroundingScripts(models, options));
+    }
+
+    /**
+     * More models join the running ones, the tree kept (CETask's {@code load} in a session): {@code larger}
+     * must hold the current models first, the same objects, then the new ones (or be a prefix of them, to take
+     * back models whose init script failed). Returns the init scripts of the new models, which the caller runs.
+     *
+     * @throws IllegalArgumentException if one model set does not start with the other
+     */
+    public List<Script> addModels(ModelSet larger) {
+        List<TaskModel> now = models.models();
+        List<TaskModel> next = larger.models();
+        for (int i = 0; i < Math.min(now.size(), next.size()); i++) {
+            if (next.get(i) != now.get(i)) throw new IllegalArgumentException("the larger model set must start with the current models");
+        }
+        List<Script> before = initScripts();
+        forgetResume();
+        useModels(larger);
+        epoch.bump();
+        if (!agenda.decomposition().children().isEmpty()) precompileScripts();
+        List<Script> added = new ArrayList<>(initScripts());
+        added.removeAll(before);
+        return added;
+    }
 
     public ScriptRuntime runtime() { return runtime; }
 

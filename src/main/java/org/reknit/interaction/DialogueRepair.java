@@ -47,9 +47,17 @@ final class DialogueRepair {
 
     /** Null when repair is off or the models have no symbolic layer: then the dialogue is CETask's alone. */
     static DialogueRepair forModels(PlanTree tree, Phrasing phrasing, RepairOptions options) {
+        return forModels(tree, phrasing, options, null);
+    }
+
+    /** As {@link #forModels(PlanTree, Phrasing, RepairOptions)}, going on from {@code earlier} (null: none) after a load. */
+    static DialogueRepair forModels(PlanTree tree, Phrasing phrasing, RepairOptions options, DialogueRepair earlier) {
         boolean world = tree.engine().models().models().stream().anyMatch(m -> m.world() != null);
         if (!world || !options.enabled()) return null;
-        return new DialogueRepair(tree, phrasing, new Repairer(tree.engine(), new PrologStripsPlanner(), options));
+        List<RepairAttempt> before = earlier == null ? List.of() : earlier.attempts();
+        DialogueRepair r = new DialogueRepair(tree, phrasing, new Repairer(tree.engine(), new PrologStripsPlanner(), options, before));
+        if (earlier != null) r.givenUp.putAll(earlier.givenUp);
+        return r;
     }
 
     /** @return every attempt so far, in order, as the repair layer recorded it */

@@ -37,7 +37,7 @@ import org.reknit.trace.EventStream;
  * </pre>
  */
 public final class Interaction implements AutoCloseable {
-    private final ModelSet models;
+    private ModelSet models;
     private final GraalScriptRuntime runtime;
     private final EventStream events = new EventStream();
     private final Engine engine;
@@ -46,7 +46,7 @@ public final class Interaction implements AutoCloseable {
     private final InteractionOptions options;
     private final StatusTree status;
     /** Null for models without a symbolic layer. */
-    private final DialogueRepair repair;
+    private DialogueRepair repair;
     private List<Reply> replies = new ArrayList<>();
     /** The Guide's discourse state: what it proposed, and what the user accepted or rejected. */
     private Node proposed;
@@ -89,6 +89,44 @@ public final class Interaction implements AutoCloseable {
             String hint = options.trustScripts() ? "" : " (scripts that need Java run only with --trust-scripts)";
             throw new InteractionException("an init script failed: " + f.getMessage() + hint);
         }
+    }
+
+    /**
+     * Loads more models into the running interaction, as CETask's {@code load} does: the tree, the focus
+     * and the global scope stay; the new models' init scripts run, and their tasks, recipes, properties and
+     * symbolic layer count from now on. {@code loaded} is the current models' files followed by the new ones,
+     * loaded together (so references to the earlier models resolve); the current models are kept as they are.
+     *
+     * @param loaded the current models (their files, in order) and then the new ones
+     * @return the turn ({@code CHANGED})
+     * @throws InteractionException if the models have errors, do not start with the current ones, or an init
+     *                              script fails (then nothing changed)
+     */
+    public Turn load(LoadResult loaded) {
+        if (!loaded.ok()) throw new InteractionException("the models have errors: " + loaded.errors().get(0));
+        List<org.reknit.model.TaskModel> now = models.models();
+        List<org.reknit.model.TaskModel> all = loaded.modelSet().models();
+        for (int i = 0; i < now.size(); i++) {
+            if (i >= all.size() || !java.util.Objects.equals(all.get(i).about(), now.get(i).about())) {
+                throw new InteractionException("the models loaded must start with the current ones, in order");
+            }
+        }
+        List<org.reknit.model.TaskModel> joined = new ArrayList<>(now);
+        joined.addAll(all.subList(now.size(), all.size()));
+        ModelSet previous = models;
+        ModelSet larger = new ModelSet(joined);
+        events.emit(new InteractionEvents.TurnTaken("load", null));
+        List<Script> init = engine.addModels(larger);
+        try {
+            for (Script s : init) runtime.runGlobal(s.text(), s.location() + ": init script");
+        } catch (ScriptFailure f) {
+            engine.addModels(previous);
+            throw new InteractionException("an init script failed: " + f.getMessage());
+        }
+        models = larger;
+        tree.modelsAdded();
+        repair = DialogueRepair.forModels(tree, phrasing, options.repair(), repair);
+        return new Turn(Turn.Kind.CHANGED, null, List.of());
     }
 
     /** @return the models the interaction runs */

@@ -6,7 +6,6 @@ import java.io.UncheckedIOException;
 import java.util.List;
 import java.util.Properties;
 
-import org.reknit.engine.ModelProperties;
 import org.reknit.model.Recipe;
 import org.reknit.model.Slot;
 import org.reknit.model.TaskClass;
@@ -24,7 +23,6 @@ import org.reknit.script.ScriptRuntime;
 final class Phrasing {
     private static final Properties WORDS = loadWords();
 
-    private final ModelProperties properties;
     private final ScriptRuntime runtime;
     private final PlanTree tree;
     private final CompiledScript text;
@@ -32,7 +30,6 @@ final class Phrasing {
 
     Phrasing(PlanTree tree) {
         this.tree = tree;
-        this.properties = tree.properties();
         this.runtime = tree.engine().runtime();
         this.text = runtime.compile("String(v)", ScriptMode.EXPRESSION, List.of("v"), "reknit: the text of a slot value");
     }
@@ -52,7 +49,7 @@ final class Phrasing {
     }
 
     String word(String key) {
-        String own = properties.get(key);
+        String own = tree.properties().get(key);
         return own != null ? own : WORDS.getProperty(key, key);
     }
 
@@ -79,10 +76,10 @@ final class Phrasing {
 
     private String format(String id) {
         if (verbose) {
-            String v = properties.get(id + "@verbose");
+            String v = tree.properties().get(id + "@verbose");
             if (v != null && !v.isEmpty()) return v;
         }
-        String f = properties.get(id + "@format");
+        String f = tree.properties().get(id + "@format");
         return f == null || f.isEmpty() ? null : f;
     }
 
@@ -108,7 +105,7 @@ final class Phrasing {
 
     /** "the book to choose" (definite) or "a library book" / "a number" (indefinite). */
     String describe(TaskClass task, String slot, boolean definite) {
-        String own = properties.get(task.id() + "." + slot + (definite ? "@definite" : "@indefinite"));
+        String own = tree.properties().get(task.id() + "." + slot + (definite ? "@definite" : "@indefinite"));
         if (own != null) return own;
         if (definite) return word("the@word") + ' ' + task.id() + ' ' + slot;
         Slot s = task.slot(slot);
@@ -128,12 +125,12 @@ final class Phrasing {
 
     /** How a recipe is said after its goal: its {@code @format}, else "by ID". */
     String recipe(Recipe r) {
-        String f = r.id() == null ? null : properties.get(r.id() + "@format");
+        String f = r.id() == null ? null : tree.properties().get(r.id() + "@format");
         return f != null && !f.isEmpty() ? f : word("by@word") + ' ' + r.id();
     }
 
     boolean hasFormat(Recipe r) {
-        return r.id() != null && properties.get(r.id() + "@format") != null;
+        return r.id() != null && tree.properties().get(r.id() + "@format") != null;
     }
 
     static String capitalize(String s) {

@@ -26,7 +26,7 @@ import org.reknit.script.Truth;
 final class PlanTree {
     private final Engine engine;
     private final ScriptRuntime runtime;
-    private final ModelProperties properties;
+    private ModelProperties properties;
     /** Liveness and postconditions are cached per tick, as CETask does; every change clears them. */
     private final Map<Node, Boolean> live = new IdentityHashMap<>();
     private final Map<Node, Truth> achieved = new IdentityHashMap<>();
@@ -44,6 +44,12 @@ final class PlanTree {
     Engine engine() { return engine; }
 
     ModelProperties properties() { return properties; }
+
+    /** The engine took more models: their properties count from now on. */
+    void modelsAdded() {
+        properties = new ModelProperties(engine.models());
+        tick();
+    }
 
     Node focus() { return focus; }
 

@@ -49,7 +49,17 @@ public final class Repairer {
     private int repairsDone;
 
     public Repairer(Engine engine, Planner planner, RepairOptions options) {
+        this(engine, planner, options, List.of());
+    }
+
+    /**
+     * Goes on from the attempts of an earlier repairer on the same engine (a dialogue that loaded more
+     * models): they count towards {@code maxRepairs} and the numbering continues.
+     */
+    public Repairer(Engine engine, Planner planner, RepairOptions options, List<RepairAttempt> earlier) {
         this.engine = engine;
+        this.attempts.addAll(earlier);
+        for (RepairAttempt a : earlier) if (a instanceof RepairAttempt.Repaired) repairsDone++;
         this.planner = planner;
         this.options = options;
         this.events = engine.events();
