@@ -9,6 +9,7 @@ import java.util.Map;
 
 import org.reknit.interaction.Interaction;
 import org.reknit.interaction.InteractionException;
+import org.reknit.interaction.Reply;
 import org.reknit.interaction.InteractionOptions;
 import org.reknit.interaction.InteractionEvents;
 import org.reknit.interaction.Turn;
@@ -152,7 +153,7 @@ final class ConsoleLanguage {
         Interaction i = Interaction.open(models, options);
         i.subscribe(event -> {
             if (event instanceof InteractionEvents.ReplyGiven r) {
-                out.println(r.kind().equals("Warning") ? "WARNING: " + r.text() : INDENT + r.text());
+                out.println(r.reply() instanceof Reply.Warning ? "WARNING: " + r.text() : INDENT + r.text());
                 out.flush();
             }
         });

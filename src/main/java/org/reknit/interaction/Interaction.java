@@ -115,7 +115,7 @@ public final class Interaction implements AutoCloseable {
         joined.addAll(all.subList(now.size(), all.size()));
         ModelSet previous = models;
         ModelSet larger = new ModelSet(joined);
-        events.emit(new InteractionEvents.TurnTaken("load", null));
+        events.emit(new InteractionEvents.TurnTaken(InteractionEvents.Command.LOAD, null));
         List<Script> init = engine.addModels(larger);
         try {
             for (Script s : init) runtime.runGlobal(s.text(), s.location() + ": init script");
@@ -126,7 +126,7 @@ public final class Interaction implements AutoCloseable {
         models = larger;
         tree.modelsAdded();
         repair = DialogueRepair.forModels(tree, phrasing, options.repair(), repair);
-        return new Turn(Turn.Kind.CHANGED, null, List.of());
+        return ended(InteractionEvents.Command.LOAD, new Turn(Turn.Kind.CHANGED, null, List.of()));
     }
 
     /** @return the models the interaction runs */
@@ -177,7 +177,7 @@ public final class Interaction implements AutoCloseable {
      * @return the turn (the system's own move after it among its replies)
      */
     public Turn authorize(boolean authorized) {
-        return turn("authorize", null, () -> {
+        return turn(InteractionEvents.Command.AUTHORIZE, null, () -> {
             this.authorized = authorized;
             return new Turn(Turn.Kind.CHANGED, null, replies);
         });
@@ -224,10 +224,11 @@ public final class Interaction implements AutoCloseable {
      * @return its value, a JavaScript value
      */
     public Object eval(String js) {
-        events.emit(new InteractionEvents.TurnTaken("eval", null));
+        events.emit(new InteractionEvents.TurnTaken(InteractionEvents.Command.EVAL, null));
         Object value = runtime.evalGlobal(js, "eval");
         if (repair != null) repair.acted();
         tree.tick();
+        ended(InteractionEvents.Command.EVAL, new Turn(Turn.Kind.CHANGED, null, List.of()));
         return value;
     }
 
@@ -260,7 +261,7 @@ public final class Interaction implements AutoCloseable {
      */
     public Turn task(String name, Map<String, ?> slots) {
         TaskClass t = taskNamed(name);
-        return turn("task", t.id(), () -> startOrMatch(t, occurrence(slots)));
+        return turn(InteractionEvents.Command.TASK, t.id(), () -> startOrMatch(t, occurrence(slots)));
     }
 
     /**
@@ -270,9 +271,9 @@ public final class Interaction implements AutoCloseable {
      * @return the turn: {@code MATCHED}, or {@code IGNORED} if nothing was asked
      */
     public Turn answer(Map<String, ?> slots) {
-        if (proposed == null) return ignored("answer", "Nothing was asked.");
+        if (proposed == null) return ignored(InteractionEvents.Command.ANSWER, "Nothing was asked.");
         TaskClass t = proposed.task();
-        return turn("answer", t.id(), () -> startOrMatch(t, occurrence(slots)));
+        return turn(InteractionEvents.Command.ANSWER, t.id(), () -> startOrMatch(t, occurrence(slots)));
     }
 
     /**
@@ -327,7 +328,7 @@ public final class Interaction implements AutoCloseable {
     public Turn done(String name, Map<String, ?> slots) {
         // As CETask, the user's act is reported, not run; only a task whose script simulates the act in the
         // model's world (Task@simulated=true) runs it, so the world learns what the person did.
-        return userOccurrence("done", name, slots, false);
+        return userOccurrence(InteractionEvents.Command.DONE, name, slots, false);
     }
 
     /**
@@ -338,10 +339,10 @@ public final class Interaction implements AutoCloseable {
      * @return the turn, as {@link #done}
      */
     public Turn execute(String name, Map<String, ?> slots) {
-        return userOccurrence("execute", name, slots, true);
+        return userOccurrence(InteractionEvents.Command.EXECUTE, name, slots, true);
     }
 
-    private Turn userOccurrence(String command, String name, Map<String, ?> slots, boolean runScript) {
+    private Turn userOccurrence(InteractionEvents.Command command, String name, Map<String, ?> slots, boolean runScript) {
         TaskClass t = name == null ? (proposed == null ? null : proposed.task()) : taskNamed(name);
         if (t == null) return ignored(command, "Missing task argument (and no focus).");
         return turn(command, t.id(), () -> {
@@ -387,7 +388,7 @@ public final class Interaction implements AutoCloseable {
      * @return the turn: {@code CHOSEN} or {@code IGNORED}
      */
     public Turn by(String recipeId) {
-        return turn("by", recipeId, () -> {
+        return turn(InteractionEvents.Command.BY, recipeId, () -> {
             Node focus = tree.focus();
             if (focus != null && !tree.isDecomposed(focus)) {
                 for (Recipe r : tree.recipes(focus.task())) {
@@ -408,7 +409,7 @@ public final class Interaction implements AutoCloseable {
      * @return the turn: {@code ACCEPTED}, or {@code IGNORED} if nothing was proposed
      */
     public Turn yes() {
-        return turn("yes", null, () -> {
+        return turn(InteractionEvents.Command.YES, null, () -> {
             if (proposed == null) return new Turn(Turn.Kind.IGNORED, null, replies);
             accepted = proposed;
             proposed = null;
@@ -424,7 +425,7 @@ public final class Interaction implements AutoCloseable {
      * @return the turn: {@code REJECTED}, or {@code IGNORED} if nothing was proposed
      */
     public Turn no() {
-        return turn("no", null, () -> {
+        return turn(InteractionEvents.Command.NO, null, () -> {
             if (proposed == null) return new Turn(Turn.Kind.IGNORED, null, replies);
             rejected = proposed;
             proposed = null;
@@ -441,10 +442,10 @@ public final class Interaction implements AutoCloseable {
      * @return the turn ({@code CHANGED})
      */
     public Turn clear() {
-        events.emit(new InteractionEvents.TurnTaken("clear", null));
+        events.emit(new InteractionEvents.TurnTaken(InteractionEvents.Command.CLEAR, null));
         tree.clear();
         proposed = accepted = rejected = null;
-        return new Turn(Turn.Kind.CHANGED, null, List.of());
+        return ended(InteractionEvents.Command.CLEAR, new Turn(Turn.Kind.CHANGED, null, List.of()));
     }
 
     /**
@@ -453,7 +454,7 @@ public final class Interaction implements AutoCloseable {
      * @return the turn ({@code ADVISED}); its {@link Turn#advice()} is the advice
      */
     public Turn next() {
-        return turn("next", null, () -> {
+        return turn(InteractionEvents.Command.NEXT, null, () -> {
             advise();
             return new Turn(Turn.Kind.ADVISED, tree.focus(), replies);
         });
@@ -517,7 +518,7 @@ public final class Interaction implements AutoCloseable {
     // ------------------------------------------------------------------ the system's turn
 
     /** After every turn that may change the state: expand, let the system act, expand again. */
-    private Turn turn(String command, String task, java.util.function.Supplier<Turn> body) {
+    private Turn turn(InteractionEvents.Command command, String task, java.util.function.Supplier<Turn> body) {
         replies = new ArrayList<>();
         events.emit(new InteractionEvents.TurnTaken(command, task));
         repairBreakdown(); // the world may have changed since the last turn (eval, another program)
@@ -525,14 +526,20 @@ public final class Interaction implements AutoCloseable {
         tree.decomposeAll();
         systemTurn();
         tree.decomposeAll();
-        return new Turn(t.kind(), t.task(), replies);
+        return ended(command, new Turn(t.kind(), t.task(), replies));
     }
 
-    private Turn ignored(String command, String warning) {
+    /** A listener sees each turn's result as it ends. */
+    private Turn ended(InteractionEvents.Command command, Turn t) {
+        events.emit(new InteractionEvents.TurnEnded(command, t));
+        return t;
+    }
+
+    private Turn ignored(InteractionEvents.Command command, String warning) {
         replies = new ArrayList<>();
         events.emit(new InteractionEvents.TurnTaken(command, null));
         say(new Reply.Warning(warning));
-        return new Turn(Turn.Kind.IGNORED, null, replies);
+        return ended(command, new Turn(Turn.Kind.IGNORED, null, replies));
     }
 
     private void systemTurn() {
@@ -668,7 +675,7 @@ public final class Interaction implements AutoCloseable {
 
     void say(Reply r) {
         replies.add(r);
-        events.emit(new InteractionEvents.ReplyGiven(r.getClass().getSimpleName(), r.text(), r instanceof Advice));
+        events.emit(new InteractionEvents.ReplyGiven(r));
     }
 
     private String word(String key) { return phrasing.word(key); }

@@ -83,6 +83,25 @@ class InteractionTest {
             assertTrue(recorder.of(InteractionEvents.TurnTaken.class).size() >= 7, "every turn is on the event stream");
             assertTrue(recorder.of(InteractionEvents.ReplyGiven.class).stream().anyMatch(r -> r.advice()
                     && r.text().equals("Shall I execute Swipe?")), "advice is on the event stream");
+            // Each turn: started, its replies typed and in order, ended with the same result it returned.
+            List<InteractionEvents.TurnTaken> taken = recorder.of(InteractionEvents.TurnTaken.class);
+            List<InteractionEvents.TurnEnded> ended = recorder.of(InteractionEvents.TurnEnded.class);
+            assertEquals(taken.stream().map(InteractionEvents.TurnTaken::command).toList(),
+                    ended.stream().map(InteractionEvents.TurnEnded::command).toList());
+            InteractionEvents.TurnEnded last = ended.stream().filter(e -> e.command() == InteractionEvents.Command.YES)
+                    .reduce((a, b) -> b).orElseThrow();
+            assertEquals(yes.replies(), last.turn().replies());
+            List<Reply> given = new java.util.ArrayList<>();
+            boolean inYes = false;
+            for (Object e : recorder.events()) {
+                if (e instanceof InteractionEvents.TurnTaken t) {
+                    inYes = t.command() == InteractionEvents.Command.YES;
+                    if (inYes) given.clear();
+                }
+                if (e instanceof InteractionEvents.TurnEnded) inYes = false;
+                if (inYes && e instanceof InteractionEvents.ReplyGiven r) given.add(r.reply());
+            }
+            assertEquals(yes.replies(), given);
         }
     }
 
