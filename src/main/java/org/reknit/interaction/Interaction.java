@@ -225,7 +225,16 @@ public final class Interaction implements AutoCloseable {
      */
     public Object eval(String js) {
         events.emit(new InteractionEvents.TurnTaken(InteractionEvents.Command.EVAL, null));
-        Object value = runtime.evalGlobal(js, "eval");
+        Object value;
+        try {
+            value = runtime.evalGlobal(js, "eval");
+        } catch (ScriptFailure f) {
+            if (f.reason() != ScriptFailure.Reason.SYNTAX) throw f;
+            // Not one expression: a program (var declarations, several statements), which CETask evaluates too;
+            // its value is null, as Nashorn's for a declaration ("# Returned 'null'").
+            runtime.runGlobal(js, "eval");
+            value = runtime.fromJava(null);
+        }
         if (repair != null) repair.acted();
         tree.tick();
         ended(InteractionEvents.Command.EVAL, new Turn(Turn.Kind.CHANGED, null, List.of()));

@@ -2,6 +2,7 @@ package org.reknit.interaction;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
@@ -102,6 +103,15 @@ class InteractionTest {
                 if (inYes && e instanceof InteractionEvents.ReplyGiven r) given.add(r.reply());
             }
             assertEquals(yes.replies(), given);
+        }
+    }
+
+    @Test
+    void evalTakesAProgramAsCetasksDoes() {
+        try (Interaction i = open()) {
+            assertEquals("null", i.text(i.eval("var other = 1; other = other + 41")));
+            assertEquals("42", i.text(i.eval("other")));
+            assertThrows(org.reknit.script.ScriptFailure.class, () -> i.eval("1 +"), "a syntax error is still one");
         }
     }
 
