@@ -37,7 +37,7 @@ import org.reknit.trace.EventStream;
  * </pre>
  */
 public final class Interaction implements AutoCloseable {
-    private final ModelSet models;
+    private ModelSet models;
     private final GraalScriptRuntime runtime;
     private final EventStream events = new EventStream();
     private final Engine engine;
@@ -46,7 +46,7 @@ public final class Interaction implements AutoCloseable {
     private final InteractionOptions options;
     private final StatusTree status;
     /** Null for models without a symbolic layer. */
-    private final DialogueRepair repair;
+    private DialogueRepair repair;
     private List<Reply> replies = new ArrayList<>();
     /** The Guide's discourse state: what it proposed, and what the user accepted or rejected. */
     private Node proposed;
@@ -89,6 +89,44 @@ public final class Interaction implements AutoCloseable {
             String hint = options.trustScripts() ? "" : " (scripts that need Java run only with --trust-scripts)";
             throw new InteractionException("an init script failed: " + f.getMessage() + hint);
         }
+    }
+
+    /**
+     * Loads more models into the running interaction, as CETask's {@code load} does: the tree, the focus
+     * and the global scope stay; the new models' init scripts run, and their tasks, recipes, properties and
+     * symbolic layer count from now on. {@code loaded} is the current models' files followed by the new ones,
+     * loaded together (so references to the earlier models resolve); the current models are kept as they are.
+     *
+     * @param loaded the current models (their files, in order) and then the new ones
+     * @return the turn ({@code CHANGED})
+     * @throws InteractionException if the models have errors, do not start with the current ones, or an init
+     *                              script fails (then nothing changed)
+     */
+    public Turn load(LoadResult loaded) {
+        if (!loaded.ok()) throw new InteractionException("the models have errors: " + loaded.errors().get(0));
+        List<org.reknit.model.TaskModel> now = models.models();
+        List<org.reknit.model.TaskModel> all = loaded.modelSet().models();
+        for (int i = 0; i < now.size(); i++) {
+            if (i >= all.size() || !java.util.Objects.equals(all.get(i).about(), now.get(i).about())) {
+                throw new InteractionException("the models loaded must start with the current ones, in order");
+            }
+        }
+        List<org.reknit.model.TaskModel> joined = new ArrayList<>(now);
+        joined.addAll(all.subList(now.size(), all.size()));
+        ModelSet previous = models;
+        ModelSet larger = new ModelSet(joined);
+        events.emit(new InteractionEvents.TurnTaken(InteractionEvents.Command.LOAD, null));
+        List<Script> init = engine.addModels(larger);
+        try {
+            for (Script s : init) runtime.runGlobal(s.text(), s.location() + ": init script");
+        } catch (ScriptFailure f) {
+            engine.addModels(previous);
+            throw new InteractionException("an init script failed: " + f.getMessage());
+        }
+        models = larger;
+        tree.modelsAdded();
+        repair = DialogueRepair.forModels(tree, phrasing, options.repair(), repair);
+        return ended(InteractionEvents.Command.LOAD, new Turn(Turn.Kind.CHANGED, null, List.of()));
     }
 
     /** @return the models the interaction runs */
@@ -139,7 +177,7 @@ public final class Interaction implements AutoCloseable {
      * @return the turn (the system's own move after it among its replies)
      */
     public Turn authorize(boolean authorized) {
-        return turn("authorize", null, () -> {
+        return turn(InteractionEvents.Command.AUTHORIZE, null, () -> {
             this.authorized = authorized;
             return new Turn(Turn.Kind.CHANGED, null, replies);
         });
@@ -186,10 +224,20 @@ public final class Interaction implements AutoCloseable {
      * @return its value, a JavaScript value
      */
     public Object eval(String js) {
-        events.emit(new InteractionEvents.TurnTaken("eval", null));
-        Object value = runtime.evalGlobal(js, "eval");
+        events.emit(new InteractionEvents.TurnTaken(InteractionEvents.Command.EVAL, null));
+        Object value;
+        try {
+            value = runtime.evalGlobal(js, "eval");
+        } catch (ScriptFailure f) {
+            if (f.reason() != ScriptFailure.Reason.SYNTAX) throw f;
+            // Not one expression: a program (var declarations, several statements), which CETask evaluates too;
+            // its value is null, as Nashorn's for a declaration ("# Returned 'null'").
+            runtime.runGlobal(js, "eval");
+            value = runtime.fromJava(null);
+        }
         if (repair != null) repair.acted();
         tree.tick();
+        ended(InteractionEvents.Command.EVAL, new Turn(Turn.Kind.CHANGED, null, List.of()));
         return value;
     }
 
@@ -222,7 +270,7 @@ public final class Interaction implements AutoCloseable {
      */
     public Turn task(String name, Map<String, ?> slots) {
         TaskClass t = taskNamed(name);
-        return turn("task", t.id(), () -> startOrMatch(t, occurrence(slots)));
+        return turn(InteractionEvents.Command.TASK, t.id(), () -> startOrMatch(t, occurrence(slots)));
     }
 
     /**
@@ -232,9 +280,9 @@ public final class Interaction implements AutoCloseable {
      * @return the turn: {@code MATCHED}, or {@code IGNORED} if nothing was asked
      */
     public Turn answer(Map<String, ?> slots) {
-        if (proposed == null) return ignored("answer", "Nothing was asked.");
+        if (proposed == null) return ignored(InteractionEvents.Command.ANSWER, "Nothing was asked.");
         TaskClass t = proposed.task();
-        return turn("answer", t.id(), () -> startOrMatch(t, occurrence(slots)));
+        return turn(InteractionEvents.Command.ANSWER, t.id(), () -> startOrMatch(t, occurrence(slots)));
     }
 
     /**
@@ -278,14 +326,18 @@ public final class Interaction implements AutoCloseable {
 
     /**
      * The user did a task ({@code name} null: the one proposed), with slot values ({@code success} among
-     * them if given). A live plan that matches receives it; otherwise it is unexplained.
+     * them if given). A live plan that matches receives it; otherwise it is unexplained. As in CETask the
+     * task's grounding script does not run (the person acted in the world, the host keeps the world's
+     * values), unless the model says the script simulates the person's act ({@code Task@simulated=true}).
      *
      * @param name  the task's id, or null for the task proposed
      * @param slots slot values of the occurrence
      * @return the turn: {@code DONE}, {@code UNEXPLAINED}, or {@code IGNORED} (an input undefined)
      */
     public Turn done(String name, Map<String, ?> slots) {
-        return userOccurrence("done", name, slots, false);
+        // As CETask, the user's act is reported, not run; only a task whose script simulates the act in the
+        // model's world (Task@simulated=true) runs it, so the world learns what the person did.
+        return userOccurrence(InteractionEvents.Command.DONE, name, slots, false);
     }
 
     /**
@@ -296,10 +348,10 @@ public final class Interaction implements AutoCloseable {
      * @return the turn, as {@link #done}
      */
     public Turn execute(String name, Map<String, ?> slots) {
-        return userOccurrence("execute", name, slots, true);
+        return userOccurrence(InteractionEvents.Command.EXECUTE, name, slots, true);
     }
 
-    private Turn userOccurrence(String command, String name, Map<String, ?> slots, boolean runScript) {
+    private Turn userOccurrence(InteractionEvents.Command command, String name, Map<String, ?> slots, boolean runScript) {
         TaskClass t = name == null ? (proposed == null ? null : proposed.task()) : taskNamed(name);
         if (t == null) return ignored(command, "Missing task argument (and no focus).");
         return turn(command, t.id(), () -> {
@@ -313,7 +365,7 @@ public final class Interaction implements AutoCloseable {
             Turn.Kind kind;
             if (match != null) {
                 tree.copyInto(match, occurrence);
-                String failure = engine.occur(match, true, runScript);
+                String failure = engine.occur(match, true, runScript || tree.simulated(match));
                 if (failure != null) say(new Reply.Warning("The script of " + t.id() + " failed: " + failure));
                 tree.checkAchieved(match);
                 afterOccurrence(match, failure);
@@ -345,7 +397,7 @@ public final class Interaction implements AutoCloseable {
      * @return the turn: {@code CHOSEN} or {@code IGNORED}
      */
     public Turn by(String recipeId) {
-        return turn("by", recipeId, () -> {
+        return turn(InteractionEvents.Command.BY, recipeId, () -> {
             Node focus = tree.focus();
             if (focus != null && !tree.isDecomposed(focus)) {
                 for (Recipe r : tree.recipes(focus.task())) {
@@ -366,7 +418,7 @@ public final class Interaction implements AutoCloseable {
      * @return the turn: {@code ACCEPTED}, or {@code IGNORED} if nothing was proposed
      */
     public Turn yes() {
-        return turn("yes", null, () -> {
+        return turn(InteractionEvents.Command.YES, null, () -> {
             if (proposed == null) return new Turn(Turn.Kind.IGNORED, null, replies);
             accepted = proposed;
             proposed = null;
@@ -382,7 +434,7 @@ public final class Interaction implements AutoCloseable {
      * @return the turn: {@code REJECTED}, or {@code IGNORED} if nothing was proposed
      */
     public Turn no() {
-        return turn("no", null, () -> {
+        return turn(InteractionEvents.Command.NO, null, () -> {
             if (proposed == null) return new Turn(Turn.Kind.IGNORED, null, replies);
             rejected = proposed;
             proposed = null;
@@ -399,10 +451,10 @@ public final class Interaction implements AutoCloseable {
      * @return the turn ({@code CHANGED})
      */
     public Turn clear() {
-        events.emit(new InteractionEvents.TurnTaken("clear", null));
+        events.emit(new InteractionEvents.TurnTaken(InteractionEvents.Command.CLEAR, null));
         tree.clear();
         proposed = accepted = rejected = null;
-        return new Turn(Turn.Kind.CHANGED, null, List.of());
+        return ended(InteractionEvents.Command.CLEAR, new Turn(Turn.Kind.CHANGED, null, List.of()));
     }
 
     /**
@@ -411,7 +463,7 @@ public final class Interaction implements AutoCloseable {
      * @return the turn ({@code ADVISED}); its {@link Turn#advice()} is the advice
      */
     public Turn next() {
-        return turn("next", null, () -> {
+        return turn(InteractionEvents.Command.NEXT, null, () -> {
             advise();
             return new Turn(Turn.Kind.ADVISED, tree.focus(), replies);
         });
@@ -475,7 +527,7 @@ public final class Interaction implements AutoCloseable {
     // ------------------------------------------------------------------ the system's turn
 
     /** After every turn that may change the state: expand, let the system act, expand again. */
-    private Turn turn(String command, String task, java.util.function.Supplier<Turn> body) {
+    private Turn turn(InteractionEvents.Command command, String task, java.util.function.Supplier<Turn> body) {
         replies = new ArrayList<>();
         events.emit(new InteractionEvents.TurnTaken(command, task));
         repairBreakdown(); // the world may have changed since the last turn (eval, another program)
@@ -483,14 +535,20 @@ public final class Interaction implements AutoCloseable {
         tree.decomposeAll();
         systemTurn();
         tree.decomposeAll();
-        return new Turn(t.kind(), t.task(), replies);
+        return ended(command, new Turn(t.kind(), t.task(), replies));
     }
 
-    private Turn ignored(String command, String warning) {
+    /** A listener sees each turn's result as it ends. */
+    private Turn ended(InteractionEvents.Command command, Turn t) {
+        events.emit(new InteractionEvents.TurnEnded(command, t));
+        return t;
+    }
+
+    private Turn ignored(InteractionEvents.Command command, String warning) {
         replies = new ArrayList<>();
         events.emit(new InteractionEvents.TurnTaken(command, null));
         say(new Reply.Warning(warning));
-        return new Turn(Turn.Kind.IGNORED, null, replies);
+        return ended(command, new Turn(Turn.Kind.IGNORED, null, replies));
     }
 
     private void systemTurn() {
@@ -626,7 +684,7 @@ public final class Interaction implements AutoCloseable {
 
     void say(Reply r) {
         replies.add(r);
-        events.emit(new InteractionEvents.ReplyGiven(r.getClass().getSimpleName(), r.text(), r instanceof Advice));
+        events.emit(new InteractionEvents.ReplyGiven(r));
     }
 
     private String word(String key) { return phrasing.word(key); }

@@ -26,7 +26,7 @@ import org.reknit.script.Truth;
 final class PlanTree {
     private final Engine engine;
     private final ScriptRuntime runtime;
-    private final ModelProperties properties;
+    private ModelProperties properties;
     /** Liveness and postconditions are cached per tick, as CETask does; every change clears them. */
     private final Map<Node, Boolean> live = new IdentityHashMap<>();
     private final Map<Node, Truth> achieved = new IdentityHashMap<>();
@@ -44,6 +44,12 @@ final class PlanTree {
     Engine engine() { return engine; }
 
     ModelProperties properties() { return properties; }
+
+    /** The engine took more models: their properties count from now on. */
+    void modelsAdded() {
+        properties = new ModelProperties(engine.models());
+        tick();
+    }
 
     Node focus() { return focus; }
 
@@ -139,6 +145,14 @@ final class PlanTree {
         if (Boolean.FALSE.equals(properties.flag(t.id() + "@primitive"))) return false;
         if (Boolean.TRUE.equals(properties.flag(t.id() + "@primitive"))) return true;
         return engine.models().recipesFor(t.ref()).isEmpty() && properties.get(t.id() + "@decomposition") == null;
+    }
+
+    /**
+     * {@code Task@simulated=true}: the task's grounding script simulates the act in the model's world (a
+     * person's act, in a world the host does not observe), so the user's {@code done} runs it as {@code execute} does.
+     */
+    boolean simulated(Node n) {
+        return Boolean.TRUE.equals(properties.flag(n.task().id() + "@simulated")) && engine.hasGroundingScript(n.task());
     }
 
     boolean isDecomposed(Node n) { return n.decomposition() != null; }

@@ -2,6 +2,7 @@ package org.reknit.interaction;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
@@ -83,6 +84,34 @@ class InteractionTest {
             assertTrue(recorder.of(InteractionEvents.TurnTaken.class).size() >= 7, "every turn is on the event stream");
             assertTrue(recorder.of(InteractionEvents.ReplyGiven.class).stream().anyMatch(r -> r.advice()
                     && r.text().equals("Shall I execute Swipe?")), "advice is on the event stream");
+            // Each turn: started, its replies typed and in order, ended with the same result it returned.
+            List<InteractionEvents.TurnTaken> taken = recorder.of(InteractionEvents.TurnTaken.class);
+            List<InteractionEvents.TurnEnded> ended = recorder.of(InteractionEvents.TurnEnded.class);
+            assertEquals(taken.stream().map(InteractionEvents.TurnTaken::command).toList(),
+                    ended.stream().map(InteractionEvents.TurnEnded::command).toList());
+            InteractionEvents.TurnEnded last = ended.stream().filter(e -> e.command() == InteractionEvents.Command.YES)
+                    .reduce((a, b) -> b).orElseThrow();
+            assertEquals(yes.replies(), last.turn().replies());
+            List<Reply> given = new java.util.ArrayList<>();
+            boolean inYes = false;
+            for (Object e : recorder.events()) {
+                if (e instanceof InteractionEvents.TurnTaken t) {
+                    inYes = t.command() == InteractionEvents.Command.YES;
+                    if (inYes) given.clear();
+                }
+                if (e instanceof InteractionEvents.TurnEnded) inYes = false;
+                if (inYes && e instanceof InteractionEvents.ReplyGiven r) given.add(r.reply());
+            }
+            assertEquals(yes.replies(), given);
+        }
+    }
+
+    @Test
+    void evalTakesAProgramAsCetasksDoes() {
+        try (Interaction i = open()) {
+            assertEquals("null", i.text(i.eval("var other = 1; other = other + 41")));
+            assertEquals("42", i.text(i.eval("other")));
+            assertThrows(org.reknit.script.ScriptFailure.class, () -> i.eval("1 +"), "a syntax error is still one");
         }
     }
 
