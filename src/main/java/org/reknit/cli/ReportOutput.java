@@ -2,16 +2,21 @@ package org.reknit.cli;
 
 import java.io.PrintWriter;
 
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+
 import org.reknit.api.RunReport;
 import org.reknit.api.Session;
 
 /** How {@code reknit run} and {@code reknit resume} end: the JSON report, or the final tree and a summary; the exit code. */
 final class ReportOutput {
+    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+
     private ReportOutput() { }
 
     static int print(RunReport report, Session session, boolean json, PrintWriter out) {
         if (json) {
-            out.println(RunCommand.toJson(report));
+            out.println(toJson(report));
         } else {
             out.println();
             out.print(session.tree());
@@ -22,5 +27,13 @@ final class ReportOutput {
             out.println("breakdowns: " + report.breakdowns().size() + ", repaired: " + repaired);
         }
         return report.achieved() ? ExitCodes.OK : ExitCodes.GOAL_NOT_ACHIEVED;
+    }
+
+    static String toJson(RunReport report) {
+        try {
+            return JSON.writeValueAsString(report);
+        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
+            throw new IllegalStateException("the report could not be written as JSON", e);
+        }
     }
 }

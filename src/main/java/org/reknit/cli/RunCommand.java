@@ -9,8 +9,6 @@ import java.util.Map;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CompletableFuture;
 
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
 
 import org.reknit.scenario.RepairSettings;
 import org.reknit.api.RunOptions;
@@ -48,8 +46,6 @@ import org.reknit.api.ModelValidation;
 @Command(name = "run", mixinStandardHelpOptions = true,
         description = "Executes the goal of a scenario on task models, repairing breakdowns with the symbolic planner.")
 public final class RunCommand implements Callable<Integer> {
-    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
-
     @Spec
     CommandSpec spec;
 
@@ -266,13 +262,5 @@ public final class RunCommand implements Callable<Integer> {
         RunBudget budget = o.budget();
         return o.withBudget(new RunBudget(maxRunMillis == null ? budget.wall() : Duration.ofMillis(maxRunMillis),
                 maxScriptTotalMillis == null ? budget.scripts() : Duration.ofMillis(maxScriptTotalMillis)));
-    }
-
-    static String toJson(RunReport report) {
-        try {
-            return JSON.writeValueAsString(report);
-        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
-            throw new IllegalStateException("the report could not be written as JSON", e);
-        }
     }
 }

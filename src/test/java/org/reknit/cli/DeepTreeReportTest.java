@@ -26,7 +26,7 @@ class DeepTreeReportTest {
         try (Session s = Session.open(loaded, ScenarioParser.parse(dir.resolve("Loop.scenario.json")), RunOptions.defaults())) {
             RunReport report = s.run();
             assertEquals(5_000, report.executed().size());
-            String json = RunCommand.toJson(report);
+            String json = ReportOutput.toJson(report);
             assertTrue(json.contains("\"omitted\""), "the tree stops at its depth bound");
             RunReport.TreeNode n = report.tree();
             int depth = 0;
