@@ -17,7 +17,10 @@ import java.util.function.Supplier;
 /**
  * Runs shapes x levels x trials on a few threads, each with its own runner. Trials are generated inside
  * the workers (generation is deterministic, so the order of execution does not matter) and the records
- * come back in a fixed order: by shape, then level, then trial index.
+ * come back in a fixed order: by shape, then level, then trial index. They run in another order: a trial
+ * index at every level, one after the other. A trial's seed does not depend on the level, so these models
+ * share most of their script texts, and the JVM's compiled sources of them ({@code SharedSources}) are
+ * still there when the next level asks; run level by level, a thousand trials lie between two uses.
  */
 public final class Experiment {
     private final ExperimentConfig config;
@@ -55,6 +58,7 @@ public final class Experiment {
                 }
             }
         }
+        List<Integer> order = executionOrder(work);
         TrialRecord[] records = new TrialRecord[work.size()];
         AtomicInteger next = new AtomicInteger();
         AtomicInteger done = new AtomicInteger();
@@ -71,7 +75,8 @@ public final class Experiment {
             for (int w = 0; w < config.threads(); w++) {
                 workers.add(pool.submit(() -> {
                     try (TrialRunner runner = runners.get()) {
-                        for (int i = next.getAndIncrement(); i < work.size() && !stop.get(); i = next.getAndIncrement()) {
+                        for (int n = next.getAndIncrement(); n < work.size() && !stop.get(); n = next.getAndIncrement()) {
+                            int i = order.get(n);
                             records[i] = runOne(runner, work.get(i));
                             onRecord.accept(records[i]);
                             progress.advanced(done.incrementAndGet());
@@ -91,6 +96,16 @@ public final class Experiment {
         double wallSeconds = (System.nanoTime() - start) / 1e9;
         List<TrialRecord> all = Arrays.asList(records);
         return new ExperimentResults(config, all, Aggregates.byPoint(all), wallSeconds);
+    }
+
+    /** Indices into the work, by shape, then trial index, then level (see the class comment). */
+    private List<Integer> executionOrder(List<Point> work) {
+        List<Integer> order = new ArrayList<>(work.size());
+        for (int i = 0; i < work.size(); i++) order.add(i);
+        order.sort(java.util.Comparator.<Integer>comparingInt(i -> config.shapes().indexOf(work.get(i).shape))
+                .thenComparingInt(i -> work.get(i).trial)
+                .thenComparingInt(i -> config.levels().indexOf(work.get(i).level)));
+        return order;
     }
 
     private TrialRecord runOne(TrialRunner runner, Point point) {

@@ -32,6 +32,8 @@ final class ScriptCompiler {
     private int batches;
     /** For each precompiled batch (by source name): the first line of each function and its origin. */
     private final Map<String, java.util.TreeMap<Integer, String>> batchOrigins = new HashMap<>();
+    /** For each JVM-wide source this runtime evaluated ({@link SharedSources}): the origin it stands for here. */
+    private final Map<String, String> sharedOrigins = new HashMap<>();
 
     private record FunctionKey(ScriptMode mode, List<String> parameters, String source) {
     }
@@ -104,7 +106,33 @@ final class ScriptCompiler {
             }
             pending.put(key, r.origin());
         }
-        if (!pending.isEmpty()) evaluateBatch(new ArrayList<>(pending.entrySet()));
+        if (pending.isEmpty()) return;
+        List<Map.Entry<FunctionKey, String>> batch = new ArrayList<>(pending.entrySet());
+        List<CheckedBodies.Key> keys = new ArrayList<>(batch.size());
+        for (Map.Entry<FunctionKey, String> e : batch) keys.add(checkedKey(e.getKey()));
+        Source[] shared = SharedSources.sources(keys, k -> wrap(k.source(), k.mode(), k.parameters()));
+        List<Map.Entry<FunctionKey, String>> unshared = new ArrayList<>();
+        for (int i = 0; i < shared.length; i++) {
+            if (shared[i] == null || !evaluateShared(batch.get(i).getKey(), shared[i], batch.get(i).getValue())) {
+                unshared.add(batch.get(i));
+            }
+        }
+        if (!unshared.isEmpty()) evaluateBatch(unshared);
+    }
+
+    /** A function from the JVM's source of this text: the engine parsed it once, this context only makes it. */
+    private boolean evaluateShared(FunctionKey key, Source source, String origin) {
+        Value function;
+        try {
+            function = context.eval(source);
+        } catch (PolyglotException e) {
+            return false;
+        }
+        if (!function.canExecute()) return false;
+        functions.put(key, function);
+        sharedOrigins.putIfAbsent(source.getName(), origin);
+        compilations++;
+        return true;
     }
 
     /**
@@ -152,6 +180,8 @@ final class ScriptCompiler {
 
     /** A frame in a precompiled batch, as the origin and line of the script the user wrote; null otherwise. */
     FailureTranslator.Frame userFrame(String sourceName, int line) {
+        String shared = sharedOrigins.get(sourceName);
+        if (shared != null) return new FailureTranslator.Frame(shared, line);
         java.util.TreeMap<Integer, String> starts = batchOrigins.get(sourceName);
         if (starts == null) return null;
         Map.Entry<Integer, String> start = starts.floorEntry(line);
