@@ -11,10 +11,19 @@ import org.reknit.scenario.RepairSettings;
  * How to run: whether the model's scripts are trusted with Java (only the person running Reknit decides
  * that; a scenario can only ask for less), the time budget of one script call and of the whole run, and
  * repair settings that override the scenario's ({@code null}: the scenario's own, or the defaults).
+ *
+ * @param trustScripts        whether the model's scripts may use Java
+ * @param scriptTimeout       the time budget of one script call
+ * @param repairOverride      repair settings over the scenario's, or null
+ * @param engine              the engine's options
+ * @param solveEveryCandidate whether repair asks the planner about every candidate
+ * @param budget              the run's budget (never null: null given becomes the defaults)
  */
 public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSettings repairOverride,
                          EngineOptions engine, boolean solveEveryCandidate, RunBudget budget) {
     /**
+     * Options as given; a null budget becomes the defaults ({@link RunBudget#defaults()}).
+     *
      * @param trustScripts        whether the model's scripts may use Java
      * @param scriptTimeout       the time budget of one script call
      * @param repairOverride      repair settings over the scenario's, or null
@@ -40,12 +49,14 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
         this(trustScripts, scriptTimeout, repairOverride, engine, solveEveryCandidate, RunBudget.defaults());
     }
 
-    /** @return sandboxed scripts, the default script time budget, the scenario's repair settings, default engine options */
+    /** {@return sandboxed scripts, the default script time budget, the scenario's repair settings, default engine options} */
     public static RunOptions defaults() {
         return new RunOptions(false, ScriptPolicy.DEFAULT_TIMEOUT, null, EngineOptions.defaults(), false);
     }
 
     /**
+     * These options, trusting the model's scripts or not.
+     *
      * @param trust whether the model's scripts may use Java (only the person running decides this)
      * @return these options with that trust
      */
@@ -54,6 +65,8 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
     }
 
     /**
+     * These options with other repair settings.
+     *
      * @param settings repair settings that replace the scenario's; {@code null} keeps the scenario's
      * @return these options with those settings
      */
@@ -62,6 +75,8 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
     }
 
     /**
+     * These options, asking the planner about every candidate or not.
+     *
      * @param on whether repair asks the planner about every candidate goal instead of stopping at the first plan
      *           (the evaluation's survey mode)
      * @return these options with that mode
@@ -71,6 +86,8 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
     }
 
     /**
+     * These options with another time budget for one script call.
+     *
      * @param timeout the time budget of one script call
      * @return these options with that budget
      */
@@ -79,6 +96,8 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
     }
 
     /**
+     * These options with another budget for the whole run.
+     *
      * @param runBudget the run's wall time and total script time ({@link RunBudget}; zero: that one is off)
      * @return these options with that budget
      */

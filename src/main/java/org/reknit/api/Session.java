@@ -180,19 +180,23 @@ public final class Session implements AutoCloseable {
         goal = engine.start(task, inputs);
     }
 
-    /** @return the reactive engine, to step it yourself or to change the tree between steps */
+    /** {@return the reactive engine, to step it yourself or to change the tree between steps} */
     public Engine engine() { return engine; }
 
-    /** @return the run's one event stream: engine, world and repair events in order */
+    /** {@return the run's one event stream: engine, world and repair events in order} */
     public EventStream events() { return events; }
 
-    /** @return the repairer that mends breakdowns */
+    /** {@return the repairer that mends breakdowns} */
     public Repairer repairer() { return repairer; }
 
-    /** @return every repair attempt so far, in order */
+    /** {@return every repair attempt so far, in order} */
     public List<RepairAttempt> repairs() { return repairer.attempts(); }
 
-    /** @param listener called with every event of the run, in order */
+    /**
+     * Adds a listener to the run's event stream.
+     *
+     * @param listener called with every event of the run, in order
+     */
     public void subscribe(EventListener listener) { events.subscribe(listener); }
 
     /**
@@ -242,7 +246,7 @@ public final class Session implements AutoCloseable {
                 new RunReport.Timing(loadMicros, runMicros), stoppedBy);
     }
 
-    /** @return the live tree as text, as the command line prints it */
+    /** {@return the live tree as text, as the command line prints it} */
     public String tree() {
         return TreePrinter.print(goal);
     }

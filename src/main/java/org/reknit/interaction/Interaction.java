@@ -91,42 +91,50 @@ public final class Interaction implements AutoCloseable {
         }
     }
 
-    /** @return the models the interaction runs */
+    /** {@return the models the interaction runs} */
     public ModelSet models() { return models; }
 
-    /** @return the engine that holds the tree (for hosts that read it) */
+    /** {@return the engine that holds the tree (for hosts that read it)} */
     public Engine engine() { return engine; }
 
-    /** @return the JavaScript runtime of the models' scripts */
+    /** {@return the JavaScript runtime of the models' scripts} */
     public ScriptRuntime runtime() { return runtime; }
 
-    /** @return the one event stream: turns, replies and the engine's events */
+    /** {@return the one event stream: turns, replies and the engine's events} */
     public EventStream events() { return events; }
 
-    /** @param listener called with every event, in order */
+    /**
+     * Adds a listener to the interaction's event stream.
+     *
+     * @param listener called with every event, in order
+     */
     public void subscribe(EventListener listener) { events.subscribe(listener); }
 
-    /** @return the top-level plans, in the order they were started */
+    /** {@return the top-level plans, in the order they were started} */
     public List<Node> tops() { return tree.tops(); }
 
-    /** @return CETask's focus: the plan the Guide looks under first; null when there is none */
+    /** {@return CETask's focus: the plan the Guide looks under first; null when there is none} */
     public Node focus() { return tree.focus(); }
 
     /**
+     * Turns verbose phrasing on or off.
+     *
      * @param verbose verbose phrasing: step names in the status tree, the recipe of every plan, {@code @verbose} formats
      */
     public void setVerbose(boolean verbose) { phrasing.setVerbose(verbose); }
 
-    /** @return whether phrasing is verbose */
+    /** {@return whether phrasing is verbose} */
     public boolean verbose() { return phrasing.verbose(); }
 
     /**
+     * How CETask names a plan's task.
+     *
      * @param n a plan of the tree
      * @return the sentence CETask says for its task with its slot values ("execute C on 2 and 1 producing 3")
      */
     public String say(Node n) { return phrasing.task(n.task(), n.self()); }
 
-    /** @return the tree in CETask's status format ({@code -live <-focus}, {@code -done}, ...); empty if no task */
+    /** {@return the tree in CETask's status format ({@code -live <-focus}, {@code -done}, ...); empty if no task} */
     public String status() {
         tree.tick();
         return status.print(tree.tops(), tree.focus());
@@ -193,12 +201,16 @@ public final class Interaction implements AutoCloseable {
     }
 
     /**
+     * How the console prints a script's value.
+     *
      * @param jsValue a JavaScript value
      * @return the value as the console prints it ("# Returned '...'")
      */
     public String text(Object jsValue) { return phrasing.value(jsValue); }
 
     /**
+     * The task class of that name.
+     *
      * @param name a task's id or qualified name
      * @return the task class
      * @throws InteractionException if the models have no such task
@@ -602,7 +614,7 @@ public final class Interaction implements AutoCloseable {
         return runtime.isUndefined(v) ? null : runtime.toJava(v) instanceof Boolean b ? b : null;
     }
 
-    /** @return the plan the system proposed (or asked about), waiting for an answer; null if none */
+    /** {@return the plan the system proposed (or asked about), waiting for an answer; null if none} */
     public Node proposed() { return proposed; }
 
     PlanTree tree() { return tree; }
@@ -616,7 +628,7 @@ public final class Interaction implements AutoCloseable {
 
     private String word(String key) { return phrasing.word(key); }
 
-    /** @return how the interaction runs scripts */
+    /** {@return how the interaction runs scripts} */
     public InteractionOptions options() { return options; }
 
     @Override

@@ -6,9 +6,20 @@ import org.reknit.trace.TraceEvent;
 public final class InteractionEvents {
     private InteractionEvents() { }
 
-    /** A turn: {@code kind} is the command ("task", "done", "next", ...), {@code task} the task named, if any. */
+    /**
+     * A turn, as it starts.
+     *
+     * @param kind the command ("task", "done", "next", ...)
+     * @param task the task named; null if none
+     */
     public record TurnTaken(String kind, String task) implements TraceEvent { }
 
-    /** A reply: its record name ({@code ProposeExecute}, {@code Ok}, ...) and its sentence. */
+    /**
+     * A reply given.
+     *
+     * @param kind   its record name ({@code ProposeExecute}, {@code Ok}, ...)
+     * @param text   its sentence
+     * @param advice whether it is an {@link Advice}
+     */
     public record ReplyGiven(String kind, String text, boolean advice) implements TraceEvent { }
 }

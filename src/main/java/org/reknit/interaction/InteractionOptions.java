@@ -12,13 +12,15 @@ import java.time.Duration;
  * @param scriptOutput  where scripts print, null for standard output
  */
 public record InteractionOptions(boolean trustScripts, Duration scriptTimeout, OutputStream scriptOutput) {
-    /** @return sandboxed scripts, the default time bound, output to standard output */
+    /** {@return sandboxed scripts, the default time bound, output to standard output} */
     public static InteractionOptions sandboxed() { return new InteractionOptions(false, null, null); }
 
-    /** @return trusted scripts (they may call Java), the default time bound, output to standard output */
+    /** {@return trusted scripts (they may call Java), the default time bound, output to standard output} */
     public static InteractionOptions trusted() { return new InteractionOptions(true, null, null); }
 
     /**
+     * These options with another output for what scripts print.
+     *
      * @param out where scripts print
      * @return these options with that output
      */

@@ -39,7 +39,7 @@ public record Turn(Kind kind, Node task, List<Reply> replies) {
         /** Nothing happened: see the warning. */ IGNORED
     }
 
-    /** @return the last advice given in this turn, if any */
+    /** {@return the last advice given in this turn, if any} */
     public Optional<Advice> advice() {
         for (int i = replies.size() - 1; i >= 0; i--) if (replies.get(i) instanceof Advice a) return Optional.of(a);
         return Optional.empty();
