@@ -165,6 +165,9 @@ public final class GraalScriptRuntime implements ScriptRuntime {
 
     @Override
     public void runGlobal(String program, String origin) {
+        ScriptNesting.tooDeep(program).ifPresent(message -> {
+            throw new ScriptFailure(ScriptFailure.Reason.SYNTAX, origin, message);
+        });
         executor.timed(origin, ScriptCompiler.lineCount(program), executor.eval, null,
                 Source.newBuilder("js", program, origin).buildLiteral(), null);
     }

@@ -97,7 +97,7 @@ final class ScriptCompiler {
             // the rest every wrapper token stays code, and closing a wrapper takes a '}' of the user's own:
             // such a body must parse on its own first. A syntax error is left for compile() to report.
             String source = key.source();
-            if (source.indexOf('`') >= 0 || source.contains("/*")) continue;
+            if (source.indexOf('`') >= 0 || source.contains("/*") || ScriptNesting.tooDeep(source).isPresent()) continue;
             if (source.indexOf('}') >= 0 && !CheckedBodies.passed(checkedKey(key))
                     && bodyError(source, key.mode(), key.parameters()).isPresent()) {
                 continue;
@@ -176,6 +176,9 @@ final class ScriptCompiler {
         int userLines = lineCount(key.source());
         CheckedBodies.Key checked = checkedKey(key);
         if (!CheckedBodies.passed(checked)) {
+            ScriptNesting.tooDeep(key.source()).ifPresent(message -> {
+                throw new ScriptFailure(ScriptFailure.Reason.SYNTAX, origin, message);
+            });
             try {
                 context.parse(wrapper);
             } catch (PolyglotException e) {
@@ -223,6 +226,7 @@ final class ScriptCompiler {
         throw e;
     }
 
+    /** Within {@link ScriptNesting}'s bound the parser can still run out of stack: {@code !} a thousand times. */
     private static final String TOO_DEEP = "nested too deeply to parse (the parser ran out of stack)";
 
     /** The wrapper starts on the user's first line, so line numbers in errors are the user's. */
@@ -263,6 +267,8 @@ final class ScriptCompiler {
      * as {@code (E)} and as {@code [E]}.
      */
     Optional<String> expressionError(String source) {
+        Optional<String> tooDeep = ScriptNesting.tooDeep(source);
+        if (tooDeep.isPresent()) return tooDeep;
         String expression = withoutTrailingSemicolons(source);
         int lines = lineCount(source);
         Optional<String> error = parseError("(" + expression + "\n)", lines);
@@ -284,6 +290,8 @@ final class ScriptCompiler {
     }
 
     Optional<String> syntaxError(String source, ScriptMode mode) {
+        Optional<String> tooDeep = ScriptNesting.tooDeep(source);
+        if (tooDeep.isPresent()) return tooDeep;
         String name = "syntax-check";
         Source wrapper = Source.newBuilder("js", wrap(source, mode, List.of()), name).buildLiteral();
         try {
@@ -295,6 +303,8 @@ final class ScriptCompiler {
     }
 
     Optional<String> globalSyntaxError(String program) {
+        Optional<String> tooDeep = ScriptNesting.tooDeep(program);
+        if (tooDeep.isPresent()) return tooDeep;
         return parseError(program, lineCount(program));
     }
 }
