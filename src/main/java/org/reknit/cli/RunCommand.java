@@ -21,7 +21,7 @@ import org.reknit.scenario.ScenarioChecker;
 import org.reknit.scenario.ScenarioException;
 import org.reknit.scenario.ScenarioParser;
 import org.reknit.api.Session;
-import org.reknit.view.RunRecorder;
+import org.reknit.view.SessionPictures;
 import org.reknit.view.TreePictures;
 import org.reknit.assist.BreakdownJournal;
 import org.reknit.repair.Repairer;
@@ -149,7 +149,7 @@ public final class RunCommand implements Callable<Integer> {
             return ExitCodes.BAD_INPUT;
         }
         if (treeFile != null && TreePictures.formatOf(treeFile) == null) {
-            err.println("reknit run: --tree " + treeFile + ": name a file ending in .svg, .dot or .html");
+            err.println("reknit run: --tree " + treeFile + ": " + TreePictures.NAMES);
             return ExitCodes.BAD_INPUT;
         }
         List<String> problems = checkScenario(scenario, loaded, checker);
@@ -178,8 +178,7 @@ public final class RunCommand implements Callable<Integer> {
         try (ScriptOutputRedirect scripts = ScriptOutputRedirect.to(scriptOutput);
              Session session = Session.open(loaded, scenario, options, planner)) {
             if (!json) session.subscribe(new TextTrace(out, verbose, session::tree));
-            RunRecorder recorder = new RunRecorder(() -> session.engine().goal());
-            if (treeFile != null) session.subscribe(recorder);
+            SessionPictures pictures = treeFile == null ? null : SessionPictures.watch(session);
             RunReport report;
             try (BreakdownJournal j = journal == null ? null : new BreakdownJournal(session,
                     Repairer.mergedWorld(loaded.models()), models.get(models.size() - 1).toString(), scenario.fileName(), journal)) {
@@ -191,8 +190,7 @@ public final class RunCommand implements Callable<Integer> {
             }
             if (treeFile != null) {
                 try {
-                    TreePictures.write(treeFile, TreePictures.render(TreePictures.formatOf(treeFile),
-                            session.engine().goal(), recorder, report));
+                    pictures.write(treeFile, report);
                 } catch (java.io.IOException e) {
                     err.println("reknit run: cannot write the picture " + treeFile + ": " + e.getMessage());
                     return ExitCodes.BAD_INPUT;

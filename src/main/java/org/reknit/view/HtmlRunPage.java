@@ -82,6 +82,17 @@ public final class HtmlRunPage {
         return out.append("</body>\n</html>\n").toString();
     }
 
+    /** A page of one tree alone (a dialogue's status has no run report to show): the legend and the picture. */
+    public static String renderTree(String title, TreeShot tree) {
+        StringBuilder out = new StringBuilder("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
+        out.append("<title>").append(Markup.xml(title)).append("</title>\n");
+        out.append("<style>\n").append(STYLE).append("</style>\n</head>\n<body>\n");
+        out.append("<h1>").append(Markup.xml(title)).append("</h1>\n");
+        legend(out);
+        out.append("<div class=\"tree\" id=\"final-tree\">\n").append(SvgTree.element(tree, title)).append("</div>\n");
+        return out.append("</body>\n</html>\n").toString();
+    }
+
     private static void legend(StringBuilder out) {
         out.append("<p class=\"legend\">");
         for (org.reknit.engine.NodeStatus s : org.reknit.engine.NodeStatus.values()) {

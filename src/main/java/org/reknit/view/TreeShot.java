@@ -38,9 +38,14 @@ public record TreeShot(List<Item> items, int omitted) {
     }
 
     public static TreeShot of(Node root) {
+        return of(List.of(root));
+    }
+
+    /** Several trees side by side, in order: the top-level plans of a dialogue. */
+    public static TreeShot of(List<Node> roots) {
         List<Item> items = new ArrayList<>();
         Deque<Object[]> todo = new ArrayDeque<>();
-        todo.push(new Object[] {root, -1, 0});
+        for (int i = roots.size() - 1; i >= 0; i--) todo.push(new Object[] {roots.get(i), -1, 0});
         int omitted = 0;
         while (!todo.isEmpty()) {
             Object[] next = todo.pop();
