@@ -18,6 +18,7 @@ import org.reknit.model.TaskModel;
 import org.reknit.model.load.LoadResult;
 import org.reknit.model.load.ModelLoader;
 import org.reknit.script.ScriptFailure;
+import org.reknit.view.TreePictures;
 
 /**
  * CETask's console language over an {@link Interaction}: one command a line, answers indented four
@@ -69,7 +70,10 @@ final class ConsoleLanguage {
                 case "yes" -> replies(interaction.yes());
                 case "no" -> replies(interaction.no());
                 case "by" -> replies(interaction.by(args));
-                case "status" -> status();
+                case "status" -> {
+                    if (args.isEmpty()) status();
+                    else picture(args);
+                }
                 case "eval" -> say("# Returned '" + interaction.text(interaction.eval(args)) + "'");
                 case "clear" -> interaction.clear();
                 case "verbose" -> {
@@ -165,6 +169,24 @@ final class ConsoleLanguage {
         else out.print(tree);
     }
 
+    /** {@code status FILE}: the tree as a picture ({@code .svg}, {@code .dot}, {@code .html}), not as text. */
+    private void picture(String args) {
+        Path file = base.resolve(args);
+        TreePictures.Format format = TreePictures.formatOf(file);
+        if (format == null) {
+            out.println("WARNING: status " + args + ": " + TreePictures.NAMES);
+        } else if (interaction.tops().isEmpty()) {
+            say("No current tasks.");
+        } else {
+            try {
+                TreePictures.write(file, TreePictures.status(interaction, format));
+                say("# Drew the tree in " + args);
+            } catch (java.io.IOException e) {
+                out.println("WARNING: cannot write " + args + ": " + e.getMessage());
+            }
+        }
+    }
+
     private void load(String args) {
         Path file = base.resolve(args);
         List<Path> files = new ArrayList<>(loaded);
@@ -204,6 +226,7 @@ final class ConsoleLanguage {
         out.println(INDENT + "                    - like 'done', but runs the task's script first");
         out.println(INDENT + "yes / no            - accept / reject the proposal");
         out.println(INDENT + "status              - print the task tree");
+        out.println(INDENT + "status <file>       - draw it in <file>.svg, .dot (Graphviz) or .html");
         out.println(INDENT + "eval <javascript>   - evaluate JavaScript in the global scope");
         out.println(INDENT + "clear               - forget all tasks (the models stay loaded)");
         out.println(INDENT + "verbose [<boolean>] - verbose output on/off (default on)");
