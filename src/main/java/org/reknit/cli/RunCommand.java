@@ -9,8 +9,6 @@ import java.util.Map;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CompletableFuture;
 
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
 
 import org.reknit.scenario.RepairSettings;
 import org.reknit.api.RunOptions;
@@ -48,8 +46,6 @@ import org.reknit.api.ModelValidation;
 @Command(name = "run", mixinStandardHelpOptions = true,
         description = "Executes the goal of a scenario on task models, repairing breakdowns with the symbolic planner.")
 public final class RunCommand implements Callable<Integer> {
-    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
-
     @Spec
     CommandSpec spec;
 
@@ -108,6 +104,11 @@ public final class RunCommand implements Callable<Integer> {
     @Option(names = {"-v", "--verbose"}, description = "Also trace every condition evaluated and every decomposition.")
     boolean verbose;
 
+    @Option(names = "--save-at", arity = "2", paramLabel = "N FILE",
+            description = "Stop after N engine steps and write the session's snapshot to FILE (exit 0; reknit resume FILE "
+                    + "goes on). A run that ends before step N reports as usual and writes nothing.")
+    List<String> saveAt;
+
     @Option(names = "--tree", paramLabel = "FILE",
             description = "Also draw the final tree (FILE.svg, or FILE.dot for Graphviz), or the whole run as one offline "
                     + "page (FILE.html: the timeline, and each breakdown with its trees, state, candidates, planner calls).")
@@ -158,8 +159,10 @@ public final class RunCommand implements Callable<Integer> {
             return ExitCodes.BAD_INPUT;
         }
         RunOptions options;
+        SaveAt save;
         try {
             options = options(scenario);
+            save = SaveAt.of(saveAt);
         } catch (IllegalArgumentException e) {
             err.println("reknit run: " + e.getMessage());
             return ExitCodes.BAD_INPUT;
@@ -183,10 +186,14 @@ public final class RunCommand implements Callable<Integer> {
             try (BreakdownJournal j = journal == null ? null : new BreakdownJournal(session,
                     Repairer.mergedWorld(loaded.models()), models.get(models.size() - 1).toString(), scenario.fileName(), journal)) {
                 if (j != null) session.subscribe(j);
-                report = session.run();
+                report = save == null ? session.run() : save.run(session, err);
             } catch (java.io.IOException e) {
                 err.println("reknit run: cannot write the journal " + journal + ": " + e.getMessage());
                 return ExitCodes.BAD_INPUT;
+            }
+            if (report == null) {
+                save.saved(session, json, out);
+                return ExitCodes.OK;
             }
             if (treeFile != null) {
                 try {
@@ -196,18 +203,7 @@ public final class RunCommand implements Callable<Integer> {
                     return ExitCodes.BAD_INPUT;
                 }
             }
-            if (json) {
-                out.println(toJson(report));
-            } else {
-                out.println();
-                out.print(session.tree());
-                out.println();
-                out.println("outcome: " + report.outcome() + (report.reason() == null ? "" : " - " + report.reason()));
-                out.println("executed: " + String.join(", ", report.executed()));
-                long repaired = report.breakdowns().stream().filter(RunReport.BreakdownReport::repaired).count();
-                out.println("breakdowns: " + report.breakdowns().size() + ", repaired: " + repaired);
-            }
-            return report.achieved() ? ExitCodes.OK : ExitCodes.GOAL_NOT_ACHIEVED;
+            return ReportOutput.print(report, session, json, out);
         } catch (RunSetupException e) {
             err.println(e.getMessage());
             return ExitCodes.BAD_INPUT;
@@ -264,13 +260,5 @@ public final class RunCommand implements Callable<Integer> {
         RunBudget budget = o.budget();
         return o.withBudget(new RunBudget(maxRunMillis == null ? budget.wall() : Duration.ofMillis(maxRunMillis),
                 maxScriptTotalMillis == null ? budget.scripts() : Duration.ofMillis(maxScriptTotalMillis)));
-    }
-
-    static String toJson(RunReport report) {
-        try {
-            return JSON.writeValueAsString(report);
-        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
-            throw new IllegalStateException("the report could not be written as JSON", e);
-        }
     }
 }
