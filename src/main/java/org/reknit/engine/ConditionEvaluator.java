@@ -23,16 +23,16 @@ import org.reknit.trace.EventStream;
  * condition cannot stall every later tick.
  */
 final class ConditionEvaluator {
-    private static final List<String> THIS_ONLY = List.of("$this");
-
     private final ScriptRuntime runtime;
     private final EventStream events;
     private final ModelProperties properties;
+    private final PlanStandIn plans;
     private final Map<Condition, Prepared> prepared = new IdentityHashMap<>();
     private int evaluations;
 
-    ConditionEvaluator(ScriptRuntime runtime, EventStream events, ModelProperties properties) {
+    ConditionEvaluator(ScriptRuntime runtime, EventStream events, ModelProperties properties, PlanStandIn plans) {
         this.runtime = runtime;
+        this.plans = plans;
         this.events = events;
         this.properties = properties;
     }
@@ -72,7 +72,7 @@ final class ConditionEvaluator {
         } else {
             try {
                 evaluations++;
-                value = runtime.condition(p.script, node.conditionSelf());
+                value = runtime.condition(p.script, plans.arguments(condition.script(), node, node.conditionSelf()));
             } catch (ScriptFailure f) {
                 if (f.reason() == ScriptFailure.Reason.TIMEOUT) p.timedOut = true;
                 scriptError(node, condition, f.getMessage());
@@ -121,7 +121,8 @@ final class ConditionEvaluator {
 
     /** How a condition of {@code task} with a script is compiled (also ahead of time, by the engine). */
     static ScriptRequest request(TaskClass task, Condition condition) {
-        return new ScriptRequest(condition.script().strip(), ScriptMode.EXPRESSION, THIS_ONLY,
+        return new ScriptRequest(condition.script().strip(), ScriptMode.EXPRESSION,
+                PlanStandIn.parameters(condition.script()),
                 condition.location() + ": " + condition.kind().label() + " of " + task.id());
     }
 

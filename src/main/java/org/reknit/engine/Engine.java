@@ -59,10 +59,11 @@ public final class Engine {
         this.events = events;
         this.options = options;
         this.properties = new ModelProperties(models);
-        this.conditions = new ConditionEvaluator(runtime, events, properties);
+        PlanStandIn plans = new PlanStandIn(runtime);
+        this.conditions = new ConditionEvaluator(runtime, events, properties, plans);
         this.recipes = new RecipeChooser(conditions, properties);
         this.bindings = new BindingPropagator(runtime, events);
-        this.occurrences = new Occurrences(runtime, events, conditions, bindings, new GroundingScripts(models, options));
+        this.occurrences = new Occurrences(runtime, events, conditions, bindings, new GroundingScripts(models, options), plans);
         this.agenda = new Node(serials++, AGENDA_TASK, null, null, null, runtime.newObject(), false, null, epoch);
         byId.add(agenda);
         this.agenda.decompose(new Decomposition<>(null));

@@ -159,6 +159,11 @@ public final class Node {
 
     Node firstCopy() { return firstCopy; }
 
+    /** CETask's repeat step: 0 for a step or the first copy, n for the copy {@code name$n} (step names have no '$'). */
+    int repeatIndex() {
+        return firstCopy == null ? 0 : Integer.parseInt(stepName.substring(stepName.lastIndexOf('$') + 1));
+    }
+
     /** Read-only, for the engine's loops over predecessors. */
     List<Node> predecessorList() { return predecessorsView; }
 

@@ -21,16 +21,16 @@ import org.reknit.trace.EventStream;
  * passed, and the occurrence is judged by its script's {@code success} and its postcondition.
  */
 final class Occurrences {
-    private static final List<String> THIS_ONLY = List.of("$this");
-
     private final ScriptRuntime runtime;
     private final EventStream events;
     private final ConditionEvaluator conditions;
     private final BindingPropagator bindings;
     private final GroundingScripts groundingScripts;
+    private final PlanStandIn plans;
 
     Occurrences(ScriptRuntime runtime, EventStream events, ConditionEvaluator conditions, BindingPropagator bindings,
-                GroundingScripts groundingScripts) {
+                GroundingScripts groundingScripts, PlanStandIn plans) {
+        this.plans = plans;
         this.runtime = runtime;
         this.events = events;
         this.conditions = conditions;
@@ -50,11 +50,11 @@ final class Occurrences {
     }
 
     private static ScriptRequest groundingRequest(Script s, TaskClass task) {
-        return new ScriptRequest(s.text(), ScriptMode.PROGRAM, THIS_ONLY, s.location() + ": grounding script of " + task.id());
+        return new ScriptRequest(s.text(), ScriptMode.PROGRAM, PlanStandIn.parameters(s.text()), s.location() + ": grounding script of " + task.id());
     }
 
     private static ScriptRequest applicabilityRequest(Script s, TaskClass task) {
-        return new ScriptRequest(s.applicable().strip(), ScriptMode.EXPRESSION, THIS_ONLY,
+        return new ScriptRequest(s.applicable().strip(), ScriptMode.EXPRESSION, PlanStandIn.parameters(s.applicable()),
                 s.location() + ": script applicability of " + task.id());
     }
 
@@ -82,7 +82,7 @@ final class Occurrences {
             try {
                 ScriptRequest r = groundingRequest(s, n.task());
                 CompiledScript cs = runtime.compile(r.source(), r.mode(), r.parameters(), r.origin());
-                runtime.call(cs, n.self());
+                runtime.call(cs, plans.arguments(s.text(), n, n.self()));
                 return new Ran(true, null);
             } catch (ScriptFailure f) {
                 events.emit(new EngineEvents.ScriptError(n.ref(), "grounding script of " + n.taskId()
@@ -157,7 +157,7 @@ final class Occurrences {
         try {
             ScriptRequest r = applicabilityRequest(s, n.task());
             CompiledScript cs = runtime.compile(r.source(), r.mode(), r.parameters(), r.origin());
-            return runtime.condition(cs, n.self()) == Truth.FALSE;
+            return runtime.condition(cs, plans.arguments(s.applicable(), n, n.self())) == Truth.FALSE;
         } catch (ScriptFailure f) {
             events.emit(new EngineEvents.ScriptError(n.ref(), "script applicability", f.getMessage()));
             return true;

@@ -330,4 +330,27 @@ class EngineTranscriptTest {
             assertEquals("+dc:title", f.slot("playMusic/select/browse", "browseSortCriteria"));
         }
     }
+
+    @Test
+    void iterateArray1GivesChicagoThenDetroitWithPlanBoundInTheScripts() {
+        try (EngineFixture f = test()) {
+            f.engine.askAboutOptionalSteps(true);
+            f.start("IterateArray");
+            assertTrue(f.engine.accept(asked(f.run(), "IterateArray/step", f)));      // "Do you want to know a city ...?" Yes.
+            assertTrue(f.engine.accept(asked(f.run(), "IterateArray/step$1", f)));    // "Another city."
+            assertTrue(f.engine.reject(asked(f.run(), "IterateArray/step$2", f)).taken()); // "No more cities."
+            assertEquals(new StepResult.Finished(true), f.run(), f::tree);
+            // "Agent execute _GetCity producing Chicago." "Agent says "I love Chicago."" and again for Detroit.
+            assertEquals(List.of("_GetCity", "edu.wpi.disco.lang.Say$Agent", "_GetCity", "edu.wpi.disco.lang.Say$Agent"), f.executedTasks());
+            assertEquals("Chicago", f.slot("IterateArray/step/get", "city"));
+            assertEquals("I love Chicago", f.slot("IterateArray/step/say", "text"));
+            assertEquals("Detroit", f.slot("IterateArray/step$1/get", "city"));
+            assertEquals("I love Detroit", f.slot("IterateArray/step$1/say", "text"));
+            assertEquals(NodeStatus.DONE, f.node("IterateArray/step").status());
+            assertEquals(NodeStatus.DONE, f.node("IterateArray/step$1").status());
+            assertEquals(NodeStatus.PASSED, f.node("IterateArray/step$2").status());
+            assertEquals(NodeStatus.DONE, f.engine.goal().status());
+            assertTrue(f.events(EngineEvents.ScriptError.class).isEmpty(), f.events(EngineEvents.ScriptError.class)::toString);
+        }
+    }
 }
