@@ -357,7 +357,10 @@ public final class Engine {
             if (c.isBlocked()) continue;
             if (declined(c)) {
                 // Disco asks before an optional step ("Shall we do B?") and the dialogue waits for the answer.
-                if (askAboutOptionalSteps) return new Found.Ask(c, "shall we do the optional step " + c.path() + "?");
+                if (askAboutOptionalSteps) {
+                    if (requiredChildrenDone(f.node)) f.node.doneWhileOptionalStepIsAsked();
+                    return new Found.Ask(c, "shall we do the optional step " + c.path() + "?");
+                }
                 continue;
             }
             f.next = i + 1;
@@ -421,6 +424,7 @@ public final class Engine {
         if (post != null && post.sufficient() && conditions.evaluate(n, post, null) == Truth.TRUE) {
             n.complete();
             n.judge(Verdict.SUCCESS);
+            n.passOpenDescendants();
             finished(n, "its sufficient postcondition already holds");
             return new Found.Progress("fortuitous success of " + n.path());
         }
@@ -696,12 +700,23 @@ public final class Engine {
         for (Node a = failed.decomposition() != null ? failed : failed.parent(); a != null && a != agenda; a = a.parent()) {
             if (Boolean.FALSE.equals(properties.of(a.task()).retry())) continue;
             if (a.decomposition() != null && a.decomposition().recipe() != null && hasUntriedRecipe(a)) {
+                failBetween(failed, a);
                 retry(a);
                 return new Found.Progress("retried " + a.path());
             }
         }
         return new Found.Stuck(new Breakdown(kind, failed,
                 cause != null ? cause : "the postcondition of " + failed.taskId() + " is false"));
+    }
+
+    /**
+     * The nodes between a failed step and the ancestor that retries fail with it, as in CETask (GHIJ: "[Achieve H
+     * by decomp4] -failed" when J fails and G retries); they then move to that ancestor's history.
+     */
+    private void failBetween(Node failed, Node retrying) {
+        for (Node a = failed; a != retrying; a = a.parent()) {
+            if (a.verdict() == Verdict.UNDECIDED) fail(a, "a step failed and " + retrying.path() + " retries another recipe");
+        }
     }
 
     /** The failed occurrence is kept as a count; its outputs, success and when are cleared (CETask's retryCopy). */

@@ -49,6 +49,11 @@ public final class Node {
     private boolean authorized;
     /** Failed occurrences of a primitive that {@code @retry} made it do again (CETask's retry copies). */
     private int failedAttempts;
+    /**
+     * Its required steps are done and Disco is asking about a trailing optional step: CETask's plan is done
+     * then (Retry2: "[A] -done" above "[D] -optionalStep -optional -live"), though not finished: D may still be done.
+     */
+    private boolean doneWhileAsked;
     /** Set when a repair made this node resume with a plan after it had run: it counts as started. */
     private boolean resumedByRepair;
     private Decomposition<Node> decomposition;
@@ -230,6 +235,23 @@ public final class Node {
     /** Its required steps are done, or its sufficient postcondition holds; the verdict is given apart. */
     void complete() { complete = true; }
 
+    /** See {@link #doneWhileAsked}. */
+    void doneWhileOptionalStepIsAsked() { doneWhileAsked = true; }
+
+    /**
+     * An ancestor finished without the descendants that had not (TailRecursion's inner openDrawerHarder, once
+     * the goal succeeded fortuitously): they are passed, as CETask shows them neither live nor done. With a
+     * stack, since the tree may be deep.
+     */
+    void passOpenDescendants() {
+        java.util.ArrayDeque<Node> todo = new java.util.ArrayDeque<>(children());
+        while (!todo.isEmpty()) {
+            Node c = todo.pop();
+            if (!c.status().isFinished()) c.passed = true;
+            todo.addAll(c.children());
+        }
+    }
+
     /** Takes back a failure verdict, so that a repair or a retry can resume the node. */
     void clearFailure() {
         if (verdict != Verdict.FAILURE) return;
@@ -330,7 +352,7 @@ public final class Node {
     }
 
     /** Finished, whichever way: successors and the parent stop waiting for it. */
-    public boolean isFinished() { return status().isFinished(); }
+    public boolean isFinished() { return status().isFinished() && !(doneWhileAsked && !complete && verdict == Verdict.UNDECIDED); }
 
     /** Finished so that successors may go on. Superseded and passed steps count: nothing waits for them. */
     boolean letsSuccessorsGo() {
@@ -388,12 +410,13 @@ public final class Node {
 
     /** The one place a node's status is decided. */
     public NodeStatus status() {
-        if (retried) return NodeStatus.RETRIED;
+        // A failed attempt's nodes keep the status they finished with, as CETask's do (GHIJ: "[User execute I] -failed").
+        if (retried && !passed && verdict == Verdict.UNDECIDED && !occurred && !complete) return NodeStatus.RETRIED;
         if (superseded) return NodeStatus.SUPERSEDED;
         if (passed) return NodeStatus.PASSED;
         if (verdict == Verdict.FAILURE) return NodeStatus.FAILED;
         if (verdict == Verdict.SUCCESS) return NodeStatus.SUCCEEDED;
-        if (occurred || complete) return NodeStatus.DONE;
+        if (occurred || complete || doneWhileAsked) return NodeStatus.DONE;
         if (isStarted()) return NodeStatus.STARTED;
         // An optional step shows as optional whether or not its predecessors are done (AnnexB's selectPreset).
         if (optional && !accepted) return NodeStatus.OPTIONAL;

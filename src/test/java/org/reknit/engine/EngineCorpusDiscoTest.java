@@ -48,7 +48,8 @@ class EngineCorpusDiscoTest {
             assertEquals("retryA2", goal.decomposition().recipe().id());
             assertEquals(1, goal.history().size());
             assertEquals("retryA1", goal.history().get(0).recipe().id());
-            assertEquals(NodeStatus.RETRIED, goal.history().get(0).children().get(0).status());
+            // "[Achieve RetryA by retryA1] -failed / Agent execute PostA. -failed": the failed attempt keeps its statuses.
+            assertEquals(NodeStatus.FAILED, goal.history().get(0).children().get(0).status());
             assertEquals(NodeStatus.DONE, f.node("RetryA/a").status());
             assertEquals(NodeStatus.DONE, goal.status());
             assertEquals(0.0, f.js("A"));

@@ -147,12 +147,21 @@ class EngineCorpusTaskTest {
             // §1.9: I's postcondition is false; H has decomp4 left, so H is retried.
             w = assertInstanceOf(StepResult.Waiting.class, f.run(), f::tree);
             assertEquals("G/h/j", w.node().path());
-            assertEquals(NodeStatus.RETRIED, f.node("G/h").history().get(0).children().get(0).status());
+            // "[Achieve H by decomp3] -failed / [User execute I] -failed", then "[Achieve H] -live".
+            Node h = f.node("G/h");
+            assertEquals(NodeStatus.FAILED, h.history().get(0).children().get(0).status());
+            assertEquals(NodeStatus.LIVE, h.status());
             f.engine.done("J", Map.of());
             // H has no recipe left: the retry moves up to G, which takes decomp2.
             w = assertInstanceOf(StepResult.Waiting.class, f.run(), f::tree);
             assertEquals("G/j", w.node().path());
             assertEquals("decomp2", f.engine.goal().decomposition().recipe().id());
+            // "[Achieve G by decomp1] -failed": H by decomp4 failed with J, and both moved to G's history.
+            Decomposition<Node> decomp1 = f.engine.goal().history().get(0);
+            assertEquals("decomp1", decomp1.recipe().id());
+            assertEquals(NodeStatus.FAILED, decomp1.children().get(0).status());
+            assertEquals("decomp4", decomp1.children().get(0).decomposition().recipe().id());
+            assertEquals(NodeStatus.FAILED, decomp1.children().get(0).children().get(0).status());
             f.engine.done("J", Map.of());
             StepResult.BrokeDown b = assertInstanceOf(StepResult.BrokeDown.class, f.run(), f::tree);
             assertEquals(BreakdownKind.POSTCONDITION, b.breakdown().kind());
@@ -160,6 +169,11 @@ class EngineCorpusTaskTest {
             assertEquals(List.of("decomp1", "decomp2"),
                     f.events(EngineEvents.Decomposed.class).stream().filter(e -> e.node().path().equals("G")).map(EngineEvents.Decomposed::recipe).toList());
             assertEquals(2, f.events(EngineEvents.Retried.class).size());
+            // "[Achieve G by decomp2] -failed / [User execute J] -failed"; "next": "I don't know what we're doing."
+            f.engine.giveUp(b.breakdown());
+            assertEquals(NodeStatus.FAILED, f.engine.goal().status());
+            assertEquals(NodeStatus.FAILED, f.node("G/j").status());
+            assertEquals(new StepResult.Finished(false), f.engine.step());
         }
     }
 }

@@ -9,7 +9,7 @@ import org.junit.jupiter.api.Test;
 
 /**
  * §1.9 on a GHIJ-like model that runs on its own: a failed step whose parent has another applicable recipe
- * makes the parent retry; the failed attempt stays in the history as RETRIED; with no recipe left the
+ * makes the parent retry; the failed attempt stays in the history with the statuses its nodes finished with; with no recipe left the
  * failure is a postcondition breakdown at the failed node (contract §5: Disco's recovery comes first).
  */
 class EngineRetryTest {
@@ -47,7 +47,7 @@ class EngineRetryTest {
             assertEquals(1, fix.history().size());
             Node kick = fix.history().get(0).children().get(0);
             assertEquals("Fix/kick", kick.path());
-            assertEquals(NodeStatus.RETRIED, kick.status());
+            assertEquals(NodeStatus.FAILED, kick.status());
             assertEquals(NodeStatus.DONE, fix.status());
             assertEquals(List.of("quick"), f.events(EngineEvents.Retried.class).stream().map(EngineEvents.Retried::failedRecipe).toList());
             // The inapplicable recipe was never taken.

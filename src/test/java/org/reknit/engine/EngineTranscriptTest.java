@@ -1,6 +1,7 @@
 package org.reknit.engine;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -70,12 +71,20 @@ class EngineTranscriptTest {
             Node c = f.node("A/c");
             assertEquals(1, c.failedAttempts());
             assertEquals(NodeStatus.LIVE, c.status());
-            // "next": the agent executes C; then asks about D.
-            asked(f.run(), "A/d", f);
+            // "next": the agent executes C; then asks about D, and A is done ("[A] -accepted -done").
+            Node d = asked(f.run(), "A/d", f);
             assertEquals(List.of("user B", "user C", "agent C"), occurrences(f));
             assertEquals(NodeStatus.SUCCEEDED, f.node("A/b").status());
             assertEquals(NodeStatus.DONE, c.status());
-            assertEquals(NodeStatus.OPTIONAL, f.node("A/d").status());
+            assertEquals(NodeStatus.OPTIONAL, d.status());
+            assertEquals(NodeStatus.DONE, f.engine.goal().status());
+            // Done, yet not finished: D may still be done, and the step asks about it again.
+            assertFalse(f.engine.goal().isFinished());
+            assertEquals(d, asked(f.engine.step(), "A/d", f));
+            assertTrue(f.engine.reject(d).taken());
+            assertEquals(new StepResult.Finished(true), f.run(), f::tree);
+            assertEquals(NodeStatus.PASSED, d.status());
+            assertEquals(NodeStatus.DONE, f.engine.goal().status());
         }
     }
 
@@ -304,6 +313,12 @@ class EngineTranscriptTest {
             assertEquals(NodeStatus.SUCCEEDED, f.engine.goal().status());
             for (String path : List.of("openDrawerHarder/open", "openDrawerHarder/again/off", "openDrawerHarder/again/again/on")) {
                 assertEquals(NodeStatus.DONE, f.node(path).status(), path);
+            }
+            // The inner openDrawerHarders and the fourth level's steps are neither live nor done in CETask's
+            // status ("[Achieve openDrawerHarder on x]" with no flag): passed, since the goal finished without them.
+            // (The Guide had decomposed the fourth level for its status; Reknit decomposes a node when the walk gets there.)
+            for (String path : List.of("openDrawerHarder/again", "openDrawerHarder/again/again", "openDrawerHarder/again/again/again")) {
+                assertEquals(NodeStatus.PASSED, f.node(path).status(), path + "\n" + f.tree());
             }
         }
     }
