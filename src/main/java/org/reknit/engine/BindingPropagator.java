@@ -136,10 +136,19 @@ final class BindingPropagator {
         for (SlotRef r : b.dependencies()) {
             Node n = r.isThis() ? parent : d == null ? null : d.step(r.step());
             if (n == null) return false;
+            // CETask waits only on slots that bindings or the goal can define: a slot the task does not declare
+            // is no dependency (Sandwich's "$boil.egg == undefined ? new Egg() : $boil.undefined").
+            if (!declares(n.task(), r.slot())) continue;
             if (runtime.isUndefined(runtime.get(n.self(), r.slot()))) return false;
         }
         return true;
     }
+
+    private static boolean declares(TaskClass task, String slot) {
+        return task.slot(slot) != null || BUILT_IN_SLOTS.contains(slot);
+    }
+
+    private static final java.util.Set<String> BUILT_IN_SLOTS = java.util.Set.of("external", "success", "when");
 
     private static Node resolve(Node parent, String target) {
         if (target.equals("this")) return parent;

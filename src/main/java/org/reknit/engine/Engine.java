@@ -631,7 +631,8 @@ public final class Engine {
             finished(n, "its postcondition is false");
             return afterFailure(n, BreakdownKind.POSTCONDITION);
         }
-        if (post == Truth.TRUE) n.judge(Verdict.SUCCESS);
+        // CETask's checkAchieved: a true postcondition that is not sufficient leaves the plan done (Sandwich's PrepareSandwich).
+        if (post == Truth.TRUE && n.task().postcondition().sufficient()) n.judge(Verdict.SUCCESS);
         if (n.parent() != null) bindings.propagate(n.parent());
         finished(n, null);
         hooks.after(n);

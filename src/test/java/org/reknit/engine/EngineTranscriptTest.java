@@ -368,4 +368,58 @@ class EngineTranscriptTest {
             assertTrue(f.events(EngineEvents.ScriptError.class).isEmpty(), f.events(EngineEvents.ScriptError.class)::toString);
         }
     }
+
+    @Test
+    void sandwich1TheUserExecutesHisStepsTheAgentTheOthersAndThePicnicSucceeds() {
+        try (EngineFixture f = EngineFixture.corpus(ScriptPolicy.sandboxed(), "disco/Disco.xml", "disco/Sandwich.xml")) {
+            f.start("PreparePicnic");
+            // "Agent says "Please spread peanut butter on bread."" "> execute": the user executes the step, script and all.
+            List<String> who = new ArrayList<>();
+            StepResult r = f.engine.step();
+            for (int i = 0; i < 200 && !(r instanceof StepResult.Finished); i++) {
+                if (r instanceof StepResult.Executed e) who.add("agent " + e.node().taskId());
+                if (r instanceof StepResult.Waiting w) {
+                    assertEquals(true, f.slot(w.node().path(), "external"), w.reason());
+                    assertNull(f.engine.occur(w.node(), true, true));
+                    who.add("user " + w.node().taskId());
+                }
+                r = f.engine.step();
+            }
+            assertEquals(new StepResult.Finished(true), r, f::tree);
+            assertEquals(List.of("user Spread", "user Spread", "user Press", "agent CutSandwich", "agent BagSandwich",
+                    "user BoilWater", "user BoilEgg", "user SliceEgg", "user Add", "user Add", "agent Add", "user Press",
+                    "user CutSandwich", "user BagSandwich"), who);
+            // "[Prepare a picnic] -accepted -succeeded", and each step as the history shows it.
+            Map<String, NodeStatus> expected = new java.util.LinkedHashMap<>();
+            expected.put("PreparePicnic", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/pbj", NodeStatus.DONE);
+            expected.put("PreparePicnic/pbj/make", NodeStatus.DONE);
+            expected.put("PreparePicnic/pbj/make/top", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/pbj/make/bottom", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/pbj/make/press", NodeStatus.DONE);
+            expected.put("PreparePicnic/pbj/cut", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/pbj/bag", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/egg", NodeStatus.DONE);
+            expected.put("PreparePicnic/egg/make", NodeStatus.DONE);
+            expected.put("PreparePicnic/egg/make/water", NodeStatus.DONE);
+            expected.put("PreparePicnic/egg/make/boil", NodeStatus.DONE);
+            expected.put("PreparePicnic/egg/make/slice", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/egg/make/egg", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/egg/make/salt", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/egg/make/pickles", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/egg/make/press", NodeStatus.DONE);
+            expected.put("PreparePicnic/egg/cut", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/egg/bag", NodeStatus.SUCCEEDED);
+            expected.forEach((path, status) -> assertEquals(status, f.node(path).status(), path + "\n" + f.tree()));
+            assertEquals("pbj", f.node("PreparePicnic/pbj/make").decomposition().recipe().id());
+            assertEquals("egg", f.node("PreparePicnic/egg/make").decomposition().recipe().id());
+            // bag2[cut sandwich[bread4[;],bread3[;boiled sliced egg1,salt,pickles]]]
+            Object pbj = f.runtime.get(f.runtime.get(f.engine.goal().self(), "pbj"), "contents");
+            Object egg = f.runtime.get(f.runtime.get(f.engine.goal().self(), "egg"), "contents");
+            assertEquals(true, f.runtime.toJava(f.runtime.get(pbj, "isCut")));
+            assertEquals(true, f.runtime.toJava(f.runtime.get(egg, "isCut")));
+            assertEquals(3, f.runtime.keys(f.runtime.get(f.runtime.get(egg, "bottom"), "addables")).size());
+            assertTrue(f.events(EngineEvents.ScriptError.class).isEmpty(), f.events(EngineEvents.ScriptError.class)::toString);
+        }
+    }
 }
