@@ -631,8 +631,7 @@ public final class Engine {
             finished(n, "its postcondition is false");
             return afterFailure(n, BreakdownKind.POSTCONDITION);
         }
-        // CETask's checkAchieved: a true postcondition that is not sufficient leaves the plan done (Sandwich's PrepareSandwich).
-        if (post == Truth.TRUE && n.task().postcondition().sufficient()) n.judge(Verdict.SUCCESS);
+        if (post == Truth.TRUE && (!cetaskSuccess || n.task().postcondition().sufficient())) n.judge(Verdict.SUCCESS);
         if (n.parent() != null) bindings.propagate(n.parent());
         finished(n, null);
         hooks.after(n);
@@ -939,6 +938,17 @@ public final class Engine {
     public void guideExecutesOnlyScriptedSteps(boolean on) {
         guide = on;
         forgetResume();
+    }
+
+    private boolean cetaskSuccess;
+
+    /**
+     * With true, a decomposed task whose postcondition is true but not sufficient ends DONE, not SUCCEEDED, as
+     * CETask's checkAchieved has it (Sandwich1's "[Prepare a peanut butter and jelly sandwich] -done"), the rule
+     * primitives follow anyway. By default the hybrid contract's (§5): a completed task is judged by its postcondition.
+     */
+    public void successOnlyFromSufficientPostconditions(boolean on) {
+        cetaskSuccess = on;
     }
 
     /**

@@ -372,6 +372,7 @@ class EngineTranscriptTest {
     @Test
     void sandwich1TheUserExecutesHisStepsTheAgentTheOthersAndThePicnicSucceeds() {
         try (EngineFixture f = EngineFixture.corpus(ScriptPolicy.sandboxed(), "disco/Disco.xml", "disco/Sandwich.xml")) {
+            f.engine.successOnlyFromSufficientPostconditions(true);
             f.start("PreparePicnic");
             // "Agent says "Please spread peanut butter on bread."" "> execute": the user executes the step, script and all.
             List<String> who = new ArrayList<>();
