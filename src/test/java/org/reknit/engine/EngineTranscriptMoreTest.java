@@ -84,7 +84,9 @@ class EngineTranscriptMoreTest {
     void default1TheTaskDefaultComesBackWhenTheValueIsRemoved() {
         try (EngineFixture f = test()) {
             f.start("Default");
-            assertEquals(5.0, f.slot("Default", "input1"));                  // "One of us should execute Default on 5."
+            // "One of us should execute Default on 5." (Reknit applies the task binding when the walk first visits it.)
+            assertInstanceOf(StepResult.Waiting.class, f.engine.step(), f::tree);
+            assertEquals(5.0, f.slot("Default", "input1"));
             Node goal = f.engine.goal();
             f.runtime.put(goal.self(), "input1", f.runtime.fromJava(7.0));
             // "next": Disco asks who should execute Default on 7: the value given stays; input2 is still missing.
@@ -135,7 +137,7 @@ class EngineTranscriptMoreTest {
             f.runtime.put(goal.self(), "flavor", f.runtime.evalGlobal("Flavor.ENUM.Vanilla", "user"));   // "Vanilla."
             assertEquals(new StepResult.Finished(true), f.run(), f::tree);   // "[vanilla chosen!]" "Agent execute ChooseFlavor on vanilla."
             assertEquals(List.of("ChooseFlavor"), f.executedTasks());
-            assertEquals("vanilla", f.runtime.display(f.runtime.get(goal.self(), "flavor")));
+            assertEquals("vanilla", f.runtime.toJava(f.runtime.get(f.runtime.get(goal.self(), "flavor"), "format")));
             assertEquals(NodeStatus.DONE, goal.status());
         }
     }
@@ -173,6 +175,7 @@ class EngineTranscriptMoreTest {
     void library3TheUserGoesAndTakesTheAgentLooksUpAndChecksOut() {
         try (EngineFixture f = EngineFixture.corpus(ScriptPolicy.trusting(), "disco/Disco.xml", "disco/Library.xml")) {
             f.start("Borrow");
+            waiting(f.run(), "Borrow/go", f);                                // "Dude, better get to the library quick, ..."
             f.engine.report("GoToLibrary", Map.of());                        // "done": "User go to the library."
             assertInstanceOf(StepResult.Waiting.class, f.run(), f::tree);    // "What book are you looking for?"
             f.runtime.put(f.engine.goal().self(), "book", f.runtime.evalGlobal("new Book('Sawyer', 'Mindscan')", "user"));
@@ -198,6 +201,7 @@ class EngineTranscriptMoreTest {
     void library4TheCatalogFailsAndTheSearchEngineFindsAnotherBook() {
         try (EngineFixture f = EngineFixture.corpus(ScriptPolicy.trusting(), "disco/Disco.xml", "disco/Library.xml")) {
             f.start("Borrow");
+            waiting(f.run(), "Borrow/go", f);                                // "Dude, better get to the library quick, ..."
             f.engine.report("GoToLibrary", Map.of());
             assertInstanceOf(StepResult.Waiting.class, f.run(), f::tree);
             f.runtime.put(f.engine.goal().self(), "book", f.runtime.evalGlobal("new Book('Brin', 'The Uplift War')", "user"));
@@ -260,8 +264,8 @@ class EngineTranscriptMoreTest {
             assertEquals(new StepResult.Finished(true), f.run(), f::tree);   // "Agent says "Thanks for playing with me!""
             assertEquals(List.of("edu.wpi.disco.lang.Say$Agent", "RobotPoint", "RobotPoint", "edu.wpi.disco.lang.Say$Agent"),
                     f.executedTasks());
-            assertEquals("blue plate", f.runtime.display(f.runtime.get(f.node("PointingGame/play/round/robot").self(), "plate")));
-            assertEquals("red plate", f.runtime.display(f.runtime.get(f.node("PointingGame/play/continue/round/robot").self(), "plate")));
+            assertEquals("blue", f.runtime.toJava(f.runtime.get(f.runtime.get(f.node("PointingGame/play/round/robot").self(), "plate"), "color")));
+            assertEquals("red", f.runtime.toJava(f.runtime.get(f.runtime.get(f.node("PointingGame/play/continue/round/robot").self(), "plate"), "color")));
             Map<String, NodeStatus> expected = new LinkedHashMap<>();
             expected.put("PointingGame", NodeStatus.DONE);
             expected.put("PointingGame/play", NodeStatus.SUCCEEDED);
