@@ -9,6 +9,7 @@ import java.util.Map;
 
 import org.reknit.interaction.Interaction;
 import org.reknit.interaction.InteractionException;
+import org.reknit.interaction.Reply;
 import org.reknit.interaction.InteractionOptions;
 import org.reknit.interaction.InteractionEvents;
 import org.reknit.interaction.Turn;
@@ -152,7 +153,7 @@ final class ConsoleLanguage {
         Interaction i = Interaction.open(models, options);
         i.subscribe(event -> {
             if (event instanceof InteractionEvents.ReplyGiven r) {
-                out.println(r.kind().equals("Warning") ? "WARNING: " + r.text() : INDENT + r.text());
+                out.println(r.reply() instanceof Reply.Warning ? "WARNING: " + r.text() : INDENT + r.text());
                 out.flush();
             }
         });
@@ -174,11 +175,8 @@ final class ConsoleLanguage {
             for (Diagnostic d : result.errors()) out.println("WARNING: " + d);
             return;
         }
-        if (!interaction.tops().isEmpty()) out.println("WARNING: loading a model starts a new session: the current tasks are dropped");
-        Interaction next = open(result);
-        next.setVerbose(verbose);
-        interaction.close();
-        interaction = next;
+        // As CETask: the model joins the running session; the tasks, the focus and the global scope stay.
+        interaction.load(result);
         loaded.add(file);
         if (verbose) {
             TaskModel m = result.models().get(result.models().size() - 1);
