@@ -87,6 +87,12 @@ final class EngineFixture implements AutoCloseable {
     }
 
     /** A slot of a node as a Java value (String/Double/Boolean), or null when undefined or an object. */
+    /** Each path has its status (the tree printed when one does not). */
+    void assertStatuses(Map<String, NodeStatus> expected) {
+        expected.forEach((path, status) -> org.junit.jupiter.api.Assertions.assertEquals(status, node(path).status(),
+                path + "\n" + tree()));
+    }
+
     Object slot(String path, String slot) {
         return runtime.toJava(runtime.get(node(path).self(), slot));
     }

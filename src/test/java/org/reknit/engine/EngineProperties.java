@@ -92,6 +92,14 @@ class EngineProperties {
         private RandomModel() { }
 
         static String xml(Random random) {
+            return xml(random, false);
+        }
+
+        /**
+         * With {@code comparable}, only what both hosts do alike on their own: one recipe per task, no optional
+         * steps, repeated steps as required copies, no recursion (see {@link EngineDifferentialTest}).
+         */
+        static String xml(Random random, boolean comparable) {
             int tasks = 3 + random.nextInt(5);
             StringBuilder b = new StringBuilder("<taskModel about=\"urn:reknit:random\" xmlns=\"http://ce.org/cea-2018\">\n");
             b.append("  <script init=\"true\">var world = { c: 0 };</script>\n");
@@ -106,28 +114,29 @@ class EngineProperties {
                 if (primitive) {
                     b.append("    <script>world.c = (world.c * 7 + ").append(1 + random.nextInt(9)).append(") % 101;</script>\n");
                 } else {
-                    int recipes = 1 + random.nextInt(2);
-                    for (int r = 0; r < recipes; r++) recipe(b, random, i, tasks, r);
+                    int recipes = comparable ? 1 : 1 + random.nextInt(2);
+                    for (int r = 0; r < recipes; r++) recipe(b, random, i, tasks, r, comparable);
                 }
                 b.append("  </task>\n");
             }
             return b.append("</taskModel>\n").toString();
         }
 
-        private static void recipe(StringBuilder b, Random random, int owner, int tasks, int index) {
+        private static void recipe(StringBuilder b, Random random, int owner, int tasks, int index, boolean comparable) {
             boolean ordered = random.nextInt(4) != 0;
             b.append("    <subtasks id=\"r").append(owner).append('_').append(index).append("\"")
                     .append(ordered ? "" : " ordered=\"false\"").append(">\n");
             int steps = 1 + random.nextInt(3);
             List<String> names = new ArrayList<>();
             for (int s = 0; s < steps; s++) {
-                int task = random.nextInt(12) == 0 ? owner : owner + 1 + random.nextInt(tasks - owner - 1);
+                int task = random.nextInt(12) == 0 && !comparable ? owner : owner + 1 + random.nextInt(tasks - owner - 1);
                 String name = "s" + s;
                 names.add(name);
                 int min = random.nextInt(4) == 0 ? 0 : 1;
                 int max = Math.max(min, 1 + (random.nextInt(4) == 0 ? random.nextInt(3) : 0));
+                if (comparable) min = Math.max(1, max);
                 b.append("      <step name=\"").append(name).append("\" task=\"T").append(task).append("\"")
-                        .append(min == 1 ? "" : " minOccurs=\"0\"").append(max == 1 ? "" : " maxOccurs=\"" + max + "\"");
+                        .append(min == 1 ? "" : " minOccurs=\"" + min + "\"").append(max == 1 ? "" : " maxOccurs=\"" + max + "\"");
                 if (!ordered && s > 0 && random.nextBoolean()) b.append(" requires=\"s").append(random.nextInt(s)).append("\"");
                 b.append("/>\n");
             }

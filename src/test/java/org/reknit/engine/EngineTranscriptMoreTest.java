@@ -2,7 +2,6 @@ package org.reknit.engine;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
-import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
@@ -38,10 +37,6 @@ class EngineTranscriptMoreTest {
         StepResult.Waiting w = assertInstanceOf(StepResult.Waiting.class, r, f::tree);
         assertEquals(path, w.node().path(), w.reason());
         return w.node();
-    }
-
-    private static void statuses(EngineFixture f, Map<String, NodeStatus> expected) {
-        expected.forEach((path, status) -> assertEquals(status, f.node(path).status(), path + "\n" + f.tree()));
     }
 
     private static String text(EngineFixture f, Node n) {
@@ -171,18 +166,23 @@ class EngineTranscriptMoreTest {
         }
     }
 
+    /** Library: "Let's borrow a library book." The user goes to the library and names the book (a JS expression). */
+    private static void borrowing(EngineFixture f, String book) {
+        f.start("Borrow");
+        waiting(f.run(), "Borrow/go", f);                                    // "Dude, better get to the library quick, ..."
+        f.engine.report("GoToLibrary", Map.of());                            // "done": "User go to the library."
+        assertInstanceOf(StepResult.Waiting.class, f.run(), f::tree);        // "What book are you looking for?"
+        f.runtime.put(f.engine.goal().self(), "book", f.runtime.evalGlobal(book, "user"));
+    }
+
     @Test
     void library3TheUserGoesAndTakesTheAgentLooksUpAndChecksOut() {
         try (EngineFixture f = EngineFixture.corpus(ScriptPolicy.trusting(), "disco/Disco.xml", "disco/Library.xml")) {
-            f.start("Borrow");
-            waiting(f.run(), "Borrow/go", f);                                // "Dude, better get to the library quick, ..."
-            f.engine.report("GoToLibrary", Map.of());                        // "done": "User go to the library."
-            assertInstanceOf(StepResult.Waiting.class, f.run(), f::tree);    // "What book are you looking for?"
-            f.runtime.put(f.engine.goal().self(), "book", f.runtime.evalGlobal("new Book('Sawyer', 'Mindscan')", "user"));
+            borrowing(f, "new Book('Sawyer', 'Mindscan')");
             Node take = waiting(f.run(), "Borrow/choose/take", f);           // "Please take Mindscan from Shelf 2."
             assertEquals("Shelf 2", f.slot("Borrow/choose/take", "location"));
             assertEquals(NodeStatus.SUCCEEDED, f.node("Borrow/choose/lookup").status());
-            assertNull(f.engine.report("TakeFromShelf", Map.of()) instanceof DoneResult.Unexplained u ? u : null);
+            assertInstanceOf(DoneResult.Explained.class, f.engine.report("TakeFromShelf", Map.of()));
             assertEquals(new StepResult.Finished(true), f.run(), f::tree);   // "[Mindscan checked out!]"
             assertEquals(List.of("LookupInCatalog", "CheckOut"), f.executedTasks());
             Map<String, NodeStatus> expected = new LinkedHashMap<>();
@@ -192,7 +192,7 @@ class EngineTranscriptMoreTest {
             expected.put("Borrow/choose/lookup", NodeStatus.SUCCEEDED);
             expected.put("Borrow/choose/take", NodeStatus.DONE);
             expected.put("Borrow/check", NodeStatus.DONE);
-            statuses(f, expected);
+            f.assertStatuses(expected);
             assertEquals(NodeStatus.DONE, take.status());
         }
     }
@@ -200,11 +200,7 @@ class EngineTranscriptMoreTest {
     @Test
     void library4TheCatalogFailsAndTheSearchEngineFindsAnotherBook() {
         try (EngineFixture f = EngineFixture.corpus(ScriptPolicy.trusting(), "disco/Disco.xml", "disco/Library.xml")) {
-            f.start("Borrow");
-            waiting(f.run(), "Borrow/go", f);                                // "Dude, better get to the library quick, ..."
-            f.engine.report("GoToLibrary", Map.of());
-            assertInstanceOf(StepResult.Waiting.class, f.run(), f::tree);
-            f.runtime.put(f.engine.goal().self(), "book", f.runtime.evalGlobal("new Book('Brin', 'The Uplift War')", "user"));
+            borrowing(f, "new Book('Brin', 'The Uplift War')");
             // "Agent look The Uplift War up in the catalog." fails; ChooseBook is retried by a search engine;
             // "Who should use the search engine?" "You should." "What is the search query?" "Heinlein".
             Node search = waiting(f.run(), "Borrow/choose/search", f);
@@ -225,7 +221,7 @@ class EngineTranscriptMoreTest {
             expected.put("Borrow/choose/search", NodeStatus.SUCCEEDED);
             expected.put("Borrow/choose/take", NodeStatus.DONE);
             expected.put("Borrow/check", NodeStatus.DONE);
-            statuses(f, expected);
+            f.assertStatuses(expected);
             assertEquals("Stranger in a Strange Land",
                     f.runtime.toJava(f.runtime.get(f.runtime.get(f.node("Borrow/check").self(), "book"), "title")));
         }
@@ -278,7 +274,7 @@ class EngineTranscriptMoreTest {
             expected.put("PointingGame/play/continue/continue", NodeStatus.PASSED);
             expected.put("PointingGame/play/continue/continue/round", NodeStatus.PASSED);
             expected.put("PointingGame/signoff", NodeStatus.DONE);
-            statuses(f, expected);
+            f.assertStatuses(expected);
             assertEquals(2, who.size());
         }
     }

@@ -340,7 +340,7 @@ class EngineTranscriptTest {
             expected.put("playMusic/configure/preset", NodeStatus.OPTIONAL);
             expected.put("playMusic/connect", NodeStatus.BLOCKED);
             expected.put("playMusic/play", NodeStatus.BLOCKED);
-            expected.forEach((path, status) -> assertEquals(status, f.node(path).status(), path + "\n" + f.tree()));
+            f.assertStatuses(expected);
             assertEquals("*", f.slot("playMusic/connect", "preferredConnectionProtocol"));
             assertEquals("+dc:title", f.slot("playMusic/select/browse", "browseSortCriteria"));
         }
@@ -411,7 +411,7 @@ class EngineTranscriptTest {
             expected.put("PreparePicnic/egg/make/press", NodeStatus.DONE);
             expected.put("PreparePicnic/egg/cut", NodeStatus.SUCCEEDED);
             expected.put("PreparePicnic/egg/bag", NodeStatus.SUCCEEDED);
-            expected.forEach((path, status) -> assertEquals(status, f.node(path).status(), path + "\n" + f.tree()));
+            f.assertStatuses(expected);
             assertEquals("pbj", f.node("PreparePicnic/pbj/make").decomposition().recipe().id());
             assertEquals("egg", f.node("PreparePicnic/egg/make").decomposition().recipe().id());
             // bag2[cut sandwich[bread4[;],bread3[;boiled sliced egg1,salt,pickles]]]
