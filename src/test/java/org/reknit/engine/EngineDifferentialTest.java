@@ -30,12 +30,20 @@ import org.reknit.script.ScriptPolicy;
  * how); otherwise it is skipped, saying so. The models come from {@link EngineProperties.RandomModel} with the
  * parts where the two hosts differ by design left out: a single recipe per task (Disco asks "How shall we
  * achieve X?" where there are several), no optional steps (Disco asks about them and waits; Reknit's agent
- * declines them), repeated steps only as required copies, and no recursion (Disco's agent would recurse within
- * one turn without a step limit).
+ * declines them), no repeated steps (a known difference: the reference leaves the inputs of a later copy
+ * unbound and asks who executes it, Reknit gives it the first copy's; docs/ENGINE.md), and no recursion
+ * (Disco's agent would recurse within one turn without a step limit).
  */
 class EngineDifferentialTest {
     private static final int MODELS = 40;
     private static final int NEXTS = 3;
+    /**
+     * Models on which the two engines are known to differ, with the reason (docs/ENGINE.md, differences). The
+     * test fails if another model differs, and if one of these stops differing (so the list stays true).
+     */
+    private static final Map<Integer, String> KNOWN = Map.of(
+            17, "every step of the goal succeeded fortuitously, so nothing occurred: CETask does not judge a plan that"
+                    + " never started by its postcondition (done), Reknit does (failed: the postcondition is false)");
     private static final Pattern EXECUTED = Pattern.compile("^    Agent execute (M\\d+T\\d+)\\b");
     private static final Pattern TOP = Pattern.compile("^\\[Achieve (M\\d+T0)\\b[^\\]]*\\](.*)$");
 
@@ -70,8 +78,10 @@ class EngineDifferentialTest {
         assertEquals(MODELS, reference.size(), "the reference engine's log has one status per model");
         List<String> differ = new ArrayList<>();
         for (int k = 0; k < MODELS; k++) {
-            if (!reknit.get(k).equals(reference.get(k))) {
-                differ.add("model " + k + ": Reknit " + reknit.get(k) + ", reference " + reference.get(k));
+            boolean same = reknit.get(k).equals(reference.get(k));
+            if (same == KNOWN.containsKey(k)) {
+                differ.add("model " + k + (same ? " agrees now, though listed as known to differ" : " differs")
+                        + ": Reknit " + reknit.get(k) + ", reference " + reference.get(k));
             }
         }
         assertTrue(differ.isEmpty(), String.join("\n", differ));

@@ -97,7 +97,7 @@ class EngineProperties {
 
         /**
          * With {@code comparable}, only what both hosts do alike on their own: one recipe per task, no optional
-         * steps, repeated steps as required copies, no recursion (see {@link EngineDifferentialTest}).
+         * steps, no repeated steps, no recursion (see {@link EngineDifferentialTest}).
          */
         static String xml(Random random, boolean comparable) {
             int tasks = 3 + random.nextInt(5);
@@ -134,7 +134,8 @@ class EngineProperties {
                 names.add(name);
                 int min = random.nextInt(4) == 0 ? 0 : 1;
                 int max = Math.max(min, 1 + (random.nextInt(4) == 0 ? random.nextInt(3) : 0));
-                if (comparable) min = Math.max(1, max);
+                // Repeats stay out: the reference leaves a later copy's inputs unbound (docs/ENGINE.md, differences).
+                if (comparable) min = max = 1;
                 b.append("      <step name=\"").append(name).append("\" task=\"T").append(task).append("\"")
                         .append(min == 1 ? "" : " minOccurs=\"" + min + "\"").append(max == 1 ? "" : " maxOccurs=\"" + max + "\"");
                 if (!ordered && s > 0 && random.nextBoolean()) b.append(" requires=\"s").append(random.nextInt(s)).append("\"");
