@@ -1,6 +1,7 @@
 package org.reknit.engine;
 
 import java.util.HashMap;
+import java.util.HashSet;
 import java.util.IdentityHashMap;
 import java.util.LinkedHashSet;
 import java.util.Map;
@@ -34,13 +35,23 @@ public final class ModelProperties {
     private final Map<TaskClass, TaskProperties> byTask = new IdentityHashMap<>();
     private final Map<Recipe, Boolean> recipeAuthorized = new IdentityHashMap<>();
 
+    /** What a task no key mentions has: every lookup of {@link #of} would find nothing. */
+    private static final TaskProperties NONE = new TaskProperties(null, true, false, null, Set.of(), null);
+    /** Every prefix of a key that ends before a '.' or '@': the task ids the keys may be about. */
+    private final Set<String> mentioned = new HashSet<>();
+
     public ModelProperties(ModelSet models) {
         for (TaskModel m : models.models()) {
             for (Map.Entry<String, String> e : m.properties().entrySet()) merged.put(e.getKey(), e.getValue().strip());
         }
+        for (String key : merged.keySet()) {
+            for (int i = 0; i < key.length(); i++) if (key.charAt(i) == '.' || key.charAt(i) == '@') mentioned.add(key.substring(0, i));
+        }
     }
 
     TaskProperties of(TaskClass task) {
+        // Most tasks have no properties: answer them without building the keys (a step visits each new task).
+        if (!mentioned.contains(task.id())) return NONE;
         TaskProperties p = byTask.get(task);
         if (p == null) {
             String id = task.id();
