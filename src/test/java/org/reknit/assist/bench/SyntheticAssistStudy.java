@@ -106,10 +106,11 @@ public final class SyntheticAssistStudy {
                         total.identical, total.conditionsCompared,
                         kinds(kindN, kindA, kind1), secs));
                 if (errors > 0) table.append("|  | errors: ").append(errors).append(" |||||||||\n");
+                // Written after each shape: a long run that is stopped keeps the shapes it finished.
+                Files.writeString(out.resolve("assist-trials.csv"), csv);
+                Files.writeString(out.resolve("assist-summary.md"), table);
             }
         }
-        Files.writeString(out.resolve("assist-trials.csv"), csv);
-        Files.writeString(out.resolve("assist-summary.md"), table);
         System.out.print(table);
     }
 
