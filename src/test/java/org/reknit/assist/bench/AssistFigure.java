@@ -72,13 +72,17 @@ public final class AssistFigure {
     }
 
     private static String trialsNote(Map<String, StudyCounts> study, Map<String, List<Level>> evaluation) {
+        java.util.Set<Integer> counts = new java.util.TreeSet<>();
         List<String> parts = new ArrayList<>();
         for (Map.Entry<String, StudyCounts> e : study.entrySet()) {
             List<Level> levels = evaluation.getOrDefault(e.getKey(), List.of());
+            counts.add(e.getValue().breakdowns());
+            levels.forEach(l -> counts.add(l.breakdowns()));
             parts.add(String.format(Locale.ROOT, "%s %d/%s", e.getKey(), e.getValue().breakdowns(),
                     levels.isEmpty() ? "-" : String.valueOf(levels.get(0).breakdowns())));
         }
-        return "breakdowns (assistant/by hand per level): " + String.join(", ", parts);
+        if (counts.size() == 1) return String.format(Locale.ROOT, "n = %,d breakdowns per point", counts.iterator().next());
+        return "breakdowns (assistant/by hand): " + String.join(", ", parts);
     }
 
     /** The study's paired trials: only those that broke down and ran without error in both arms. */
