@@ -45,7 +45,7 @@ def pyperplan(venv, domain, problem, search, heuristic=None):
     if out == "TIMEOUT":
         return {"error": f"> {TIMEOUT_S} s"}
     length = re.search(r"Plan length: (\d+)", out)
-    search_time = re.search(r"Search time: ([0-9.e-]+)", out)
+    search_time = re.search(r"Search time: ([0-9.eE+-]+)", out)
     expanded = re.search(r"(\d+) Nodes expanded", out)
     if not length:
         return {"error": "no plan" if "No solution" in out else out.strip().splitlines()[-1][:80]}
