@@ -86,7 +86,7 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      */
     public record ModelDigest(String file, String sha256) { }
 
-    /** @return the snapshot as JSON text */
+    /** {@return the snapshot as JSON text} */
     public String toJson() {
         try {
             return JSON.writeValueAsString(this);

@@ -6,7 +6,11 @@ package org.reknit.api;
  * Bad input like any {@link RunSetupException}: {@code reknit} exits 2 with the message.
  */
 public final class SnapshotException extends RunSetupException {
-    /** @param message what is wrong, naming the file or the path to the value */
+    /**
+     * A snapshot that cannot be used, and why.
+     *
+     * @param message what is wrong, naming the file or the path to the value
+     */
     public SnapshotException(String message) {
         super(message);
     }

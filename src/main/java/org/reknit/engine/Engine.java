@@ -36,6 +36,8 @@ public final class Engine {
     private final EngineOptions options;
     private ConditionEvaluator conditions;
     private final BindingPropagator bindings;
+    /** Per node, made when a script mentions $plan; kept when models are added, since nodes are. */
+    private final PlanStandIn plans;
     private Occurrences occurrences;
     private ModelProperties properties;
     private RecipeChooser recipes;
@@ -59,6 +61,7 @@ public final class Engine {
         this.events = events;
         this.options = options;
         this.bindings = new BindingPropagator(runtime, events);
+        this.plans = new PlanStandIn(runtime);
         useModels(models);
         this.agenda = new Node(serials++, AGENDA_TASK, null, null, null, runtime.newObject(), false, null, epoch);
         byId.add(agenda);
@@ -70,9 +73,9 @@ public final class Engine {
     private void useModels(ModelSet models) {
         this.models = models;
         this.properties = new ModelProperties(models);
-        this.conditions = new ConditionEvaluator(runtime, events, properties);
+        this.conditions = new ConditionEvaluator(runtime, events, properties, plans);
         this.recipes = new RecipeChooser(conditions, properties);
-        this.occurrences = new Occurrences(runtime, events, conditions, bindings, new GroundingScripts(models, options));
+        this.occurrences = new Occurrences(runtime, events, conditions, bindings, new GroundingScripts(models, options), plans);
     }
 
     /**
@@ -388,7 +391,10 @@ public final class Engine {
             if (c.isBlocked()) continue;
             if (declined(c)) {
                 // Disco asks before an optional step ("Shall we do B?") and the dialogue waits for the answer.
-                if (askAboutOptionalSteps) return new Found.Ask(c, "shall we do the optional step " + c.path() + "?");
+                if (askAboutOptionalSteps) {
+                    if (requiredChildrenDone(f.node)) f.node.doneWhileOptionalStepIsAsked();
+                    return new Found.Ask(c, "shall we do the optional step " + c.path() + "?");
+                }
                 continue;
             }
             f.next = i + 1;
@@ -452,6 +458,7 @@ public final class Engine {
         if (post != null && post.sufficient() && conditions.evaluate(n, post, null) == Truth.TRUE) {
             n.complete();
             n.judge(Verdict.SUCCESS);
+            n.passOpenDescendants();
             finished(n, "its sufficient postcondition already holds");
             return new Found.Progress("fortuitous success of " + n.path());
         }
@@ -658,7 +665,7 @@ public final class Engine {
             finished(n, "its postcondition is false");
             return afterFailure(n, BreakdownKind.POSTCONDITION);
         }
-        if (post == Truth.TRUE) n.judge(Verdict.SUCCESS);
+        if (post == Truth.TRUE && (!cetaskSuccess || n.task().postcondition().sufficient())) n.judge(Verdict.SUCCESS);
         if (n.parent() != null) bindings.propagate(n.parent());
         finished(n, null);
         hooks.after(n);
@@ -727,12 +734,23 @@ public final class Engine {
         for (Node a = failed.decomposition() != null ? failed : failed.parent(); a != null && a != agenda; a = a.parent()) {
             if (Boolean.FALSE.equals(properties.of(a.task()).retry())) continue;
             if (a.decomposition() != null && a.decomposition().recipe() != null && hasUntriedRecipe(a)) {
+                failBetween(failed, a);
                 retry(a);
                 return new Found.Progress("retried " + a.path());
             }
         }
         return new Found.Stuck(new Breakdown(kind, failed,
                 cause != null ? cause : "the postcondition of " + failed.taskId() + " is false"));
+    }
+
+    /**
+     * The nodes between a failed step and the ancestor that retries fail with it, as in CETask (GHIJ: "[Achieve H
+     * by decomp4] -failed" when J fails and G retries); they then move to that ancestor's history.
+     */
+    private void failBetween(Node failed, Node retrying) {
+        for (Node a = failed; a != retrying; a = a.parent()) {
+            if (a.verdict() == Verdict.UNDECIDED) fail(a, "a step failed and " + retrying.path() + " retries another recipe");
+        }
     }
 
     /** The failed occurrence is kept as a count; its outputs, success and when are cleared (CETask's retryCopy). */
@@ -956,6 +974,17 @@ public final class Engine {
     public void guideExecutesOnlyScriptedSteps(boolean on) {
         guide = on;
         forgetResume();
+    }
+
+    private boolean cetaskSuccess;
+
+    /**
+     * With true, a decomposed task whose postcondition is true but not sufficient ends DONE, not SUCCEEDED, as
+     * CETask's checkAchieved has it (Sandwich1's "[Prepare a peanut butter and jelly sandwich] -done"), the rule
+     * primitives follow anyway. By default the hybrid contract's (§5): a completed task is judged by its postcondition.
+     */
+    public void successOnlyFromSufficientPostconditions(boolean on) {
+        cetaskSuccess = on;
     }
 
     /**

@@ -60,7 +60,7 @@ final class DialogueRepair {
         return r;
     }
 
-    /** @return every attempt so far, in order, as the repair layer recorded it */
+    /** {@return every attempt so far, in order, as the repair layer recorded it} */
     List<RepairAttempt> attempts() { return repairer.attempts(); }
 
     /**

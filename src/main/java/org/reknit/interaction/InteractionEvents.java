@@ -27,7 +27,7 @@ public final class InteractionEvents {
         /** {@link Interaction#clear}. */ CLEAR,
         /** {@link Interaction#load}. */ LOAD;
 
-        /** @return the console's word for it ("done") */
+        /** {@return the console's word for it ("done")} */
         public String word() { return name().toLowerCase(Locale.ROOT); }
     }
 
@@ -45,10 +45,10 @@ public final class InteractionEvents {
      * @param reply the reply, typed
      */
     public record ReplyGiven(Reply reply) implements TraceEvent {
-        /** @return its sentence */
+        /** {@return its sentence} */
         public String text() { return reply.text(); }
 
-        /** @return true for advice (what should happen next) */
+        /** {@return true for advice (what should happen next)} */
         public boolean advice() { return reply instanceof Advice; }
     }
 

@@ -40,19 +40,23 @@ public record InteractionOptions(boolean trustScripts, Duration scriptTimeout, O
         if (repair == null) repair = RepairOptions.defaults();
     }
 
-    /** @return sandboxed scripts, the default time bound, output to standard output */
+    /** {@return sandboxed scripts, the default time bound, output to standard output} */
     public static InteractionOptions sandboxed() { return new InteractionOptions(false, null, null); }
 
-    /** @return trusted scripts (they may call Java), the default time bound, output to standard output */
+    /** {@return trusted scripts (they may call Java), the default time bound, output to standard output} */
     public static InteractionOptions trusted() { return new InteractionOptions(true, null, null); }
 
     /**
+     * These options with another output for what scripts print.
+     *
      * @param out where scripts print
      * @return these options with that output
      */
     public InteractionOptions withScriptOutput(OutputStream out) { return new InteractionOptions(trustScripts, scriptTimeout, out, repair); }
 
     /**
+     * These options with other repair settings.
+     *
      * @param options how breakdowns are repaired (on or off, maxRepairs, maxNesting, the planner's bounds)
      * @return these options with that repair
      */

@@ -13,42 +13,98 @@ import org.reknit.repair.RepairAttempt;
  */
 public sealed interface Reply permits Reply.Started, Reply.Ok, Reply.Executed, Reply.Completed, Reply.Failed,
         Reply.Shift, Reply.Unexplained, Reply.Repaired, Reply.NotRepaired, Reply.Warning, Advice {
-    /** @return the sentence CETask's Guide would print */
+    /** {@return the sentence CETask's Guide would print} */
     String text();
 
-    /** "Let's start to achieve A." */
+    /**
+     * "Let's start to achieve A."
+     *
+     * @param goal the plan started
+     * @param text the sentence CETask's Guide would print
+     */
     record Started(Node goal, String text) implements Reply { }
 
-    /** "Ok." */
+    /**
+     * "Ok."
+     *
+     * @param text the sentence CETask's Guide would print
+     */
     record Ok(String text) implements Reply { }
 
-    /** "Done execute F.": the system executed a task. */
+    /**
+     * "Done execute F.": the system executed a task.
+     *
+     * @param task the task executed
+     * @param text the sentence CETask's Guide would print
+     */
     record Executed(Node task, String text) implements Reply { }
 
-    /** "Completed achieve D." */
+    /**
+     * "Completed achieve D."
+     *
+     * @param task the plan completed
+     * @param text the sentence CETask's Guide would print
+     */
     record Completed(Node task, String text) implements Reply { }
 
-    /** "Failed achieve A ..." */
+    /**
+     * "Failed achieve A ..."
+     *
+     * @param task the plan that failed
+     * @param text the sentence CETask's Guide would print
+     */
     record Failed(Node task, String text) implements Reply { }
 
-    /** "We have not finished achieve D.": the focus left a started, unfinished plan. */
+    /**
+     * "We have not finished achieve D.": the focus left a started, unfinished plan.
+     *
+     * @param task the unfinished plan
+     * @param text the sentence CETask's Guide would print
+     */
     record Shift(Node task, String text) implements Reply { }
 
-    /** "I don't know why you did that.": an occurrence that no live plan explains (added under the focus). */
+    /**
+     * "I don't know why you did that.": an occurrence that no live plan explains (added under the focus).
+     *
+     * @param task the id of the task that occurred
+     * @param text the sentence CETask's Guide would print
+     */
     record Unexplained(String task, String text) implements Reply { }
 
     /**
      * A breakdown was repaired: the step that broke, the kind and why (the broken condition), the goal planned
      * for (the ground literals of the {@code condition} of {@code target}, the candidate the repairer chose)
      * and the plan spliced in.
+     *
+     * @param broken    the step whose condition broke
+     * @param kind      the kind of breakdown
+     * @param why       the broken condition, in words
+     * @param goal      the goal planned for, as ground literals
+     * @param condition which condition of {@code target} the goal is
+     * @param target    the candidate the repairer chose
+     * @param plan      the ground operators spliced in
+     * @param text      the sentence CETask's Guide would print
      */
     record Repaired(Node broken, BreakdownKind kind, String why, String goal, Condition.Kind condition, Node target,
                     List<String> plan, String text) implements Reply { }
 
-    /** A breakdown the repairer could not mend: what broke, why, and why not ({@code cause}, {@code reason}). */
+    /**
+     * A breakdown the repairer could not mend: what broke, why, and why not ({@code cause}, {@code reason}).
+     *
+     * @param broken the step whose condition broke
+     * @param kind   the kind of breakdown
+     * @param why    the broken condition, in words
+     * @param cause  why repair did not mend it, as a type
+     * @param reason why repair did not mend it, in a sentence
+     * @param text   the sentence CETask's Guide would print
+     */
     record NotRepaired(Node broken, BreakdownKind kind, String why, RepairAttempt.Why cause, String reason, String text)
             implements Reply { }
 
-    /** A command that changed nothing, with the reason ("All input values must be defined--ignored."). */
+    /**
+     * A command that changed nothing, with the reason ("All input values must be defined--ignored.").
+     *
+     * @param text the sentence CETask's Guide would print
+     */
     record Warning(String text) implements Reply { }
 }

@@ -1,6 +1,7 @@
 package org.reknit.engine;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -70,12 +71,20 @@ class EngineTranscriptTest {
             Node c = f.node("A/c");
             assertEquals(1, c.failedAttempts());
             assertEquals(NodeStatus.LIVE, c.status());
-            // "next": the agent executes C; then asks about D.
-            asked(f.run(), "A/d", f);
+            // "next": the agent executes C; then asks about D, and A is done ("[A] -accepted -done").
+            Node d = asked(f.run(), "A/d", f);
             assertEquals(List.of("user B", "user C", "agent C"), occurrences(f));
             assertEquals(NodeStatus.SUCCEEDED, f.node("A/b").status());
             assertEquals(NodeStatus.DONE, c.status());
-            assertEquals(NodeStatus.OPTIONAL, f.node("A/d").status());
+            assertEquals(NodeStatus.OPTIONAL, d.status());
+            assertEquals(NodeStatus.DONE, f.engine.goal().status());
+            // Done, yet not finished: D may still be done, and the step asks about it again.
+            assertFalse(f.engine.goal().isFinished());
+            assertEquals(d, asked(f.engine.step(), "A/d", f));
+            assertTrue(f.engine.reject(d).taken());
+            assertEquals(new StepResult.Finished(true), f.run(), f::tree);
+            assertEquals(NodeStatus.PASSED, d.status());
+            assertEquals(NodeStatus.DONE, f.engine.goal().status());
         }
     }
 
@@ -305,6 +314,12 @@ class EngineTranscriptTest {
             for (String path : List.of("openDrawerHarder/open", "openDrawerHarder/again/off", "openDrawerHarder/again/again/on")) {
                 assertEquals(NodeStatus.DONE, f.node(path).status(), path);
             }
+            // The inner openDrawerHarders and the fourth level's steps are neither live nor done in CETask's
+            // status ("[Achieve openDrawerHarder on x]" with no flag): passed, since the goal finished without them.
+            // (The Guide had decomposed the fourth level for its status; Reknit decomposes a node when the walk gets there.)
+            for (String path : List.of("openDrawerHarder/again", "openDrawerHarder/again/again", "openDrawerHarder/again/again/again")) {
+                assertEquals(NodeStatus.PASSED, f.node(path).status(), path + "\n" + f.tree());
+            }
         }
     }
 
@@ -325,9 +340,87 @@ class EngineTranscriptTest {
             expected.put("playMusic/configure/preset", NodeStatus.OPTIONAL);
             expected.put("playMusic/connect", NodeStatus.BLOCKED);
             expected.put("playMusic/play", NodeStatus.BLOCKED);
-            expected.forEach((path, status) -> assertEquals(status, f.node(path).status(), path + "\n" + f.tree()));
+            f.assertStatuses(expected);
             assertEquals("*", f.slot("playMusic/connect", "preferredConnectionProtocol"));
             assertEquals("+dc:title", f.slot("playMusic/select/browse", "browseSortCriteria"));
+        }
+    }
+
+    @Test
+    void iterateArray1GivesChicagoThenDetroitWithPlanBoundInTheScripts() {
+        try (EngineFixture f = test()) {
+            f.engine.askAboutOptionalSteps(true);
+            f.start("IterateArray");
+            assertTrue(f.engine.accept(asked(f.run(), "IterateArray/step", f)));      // "Do you want to know a city ...?" Yes.
+            assertTrue(f.engine.accept(asked(f.run(), "IterateArray/step$1", f)));    // "Another city."
+            assertTrue(f.engine.reject(asked(f.run(), "IterateArray/step$2", f)).taken()); // "No more cities."
+            assertEquals(new StepResult.Finished(true), f.run(), f::tree);
+            // "Agent execute _GetCity producing Chicago." "Agent says "I love Chicago."" and again for Detroit.
+            assertEquals(List.of("_GetCity", "edu.wpi.disco.lang.Say$Agent", "_GetCity", "edu.wpi.disco.lang.Say$Agent"), f.executedTasks());
+            assertEquals("Chicago", f.slot("IterateArray/step/get", "city"));
+            assertEquals("I love Chicago", f.slot("IterateArray/step/say", "text"));
+            assertEquals("Detroit", f.slot("IterateArray/step$1/get", "city"));
+            assertEquals("I love Detroit", f.slot("IterateArray/step$1/say", "text"));
+            assertEquals(NodeStatus.DONE, f.node("IterateArray/step").status());
+            assertEquals(NodeStatus.DONE, f.node("IterateArray/step$1").status());
+            assertEquals(NodeStatus.PASSED, f.node("IterateArray/step$2").status());
+            assertEquals(NodeStatus.DONE, f.engine.goal().status());
+            assertTrue(f.events(EngineEvents.ScriptError.class).isEmpty(), f.events(EngineEvents.ScriptError.class)::toString);
+        }
+    }
+
+    @Test
+    void sandwich1TheUserExecutesHisStepsTheAgentTheOthersAndThePicnicSucceeds() {
+        try (EngineFixture f = EngineFixture.corpus(ScriptPolicy.sandboxed(), "disco/Disco.xml", "disco/Sandwich.xml")) {
+            f.engine.successOnlyFromSufficientPostconditions(true);
+            f.start("PreparePicnic");
+            // "Agent says "Please spread peanut butter on bread."" "> execute": the user executes the step, script and all.
+            List<String> who = new ArrayList<>();
+            StepResult r = f.engine.step();
+            for (int i = 0; i < 200 && !(r instanceof StepResult.Finished); i++) {
+                if (r instanceof StepResult.Executed e) who.add("agent " + e.node().taskId());
+                if (r instanceof StepResult.Waiting w) {
+                    assertEquals(true, f.slot(w.node().path(), "external"), w.reason());
+                    assertNull(f.engine.occur(w.node(), true, true));
+                    who.add("user " + w.node().taskId());
+                }
+                r = f.engine.step();
+            }
+            assertEquals(new StepResult.Finished(true), r, f::tree);
+            assertEquals(List.of("user Spread", "user Spread", "user Press", "agent CutSandwich", "agent BagSandwich",
+                    "user BoilWater", "user BoilEgg", "user SliceEgg", "user Add", "user Add", "agent Add", "user Press",
+                    "user CutSandwich", "user BagSandwich"), who);
+            // "[Prepare a picnic] -accepted -succeeded", and each step as the history shows it.
+            Map<String, NodeStatus> expected = new java.util.LinkedHashMap<>();
+            expected.put("PreparePicnic", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/pbj", NodeStatus.DONE);
+            expected.put("PreparePicnic/pbj/make", NodeStatus.DONE);
+            expected.put("PreparePicnic/pbj/make/top", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/pbj/make/bottom", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/pbj/make/press", NodeStatus.DONE);
+            expected.put("PreparePicnic/pbj/cut", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/pbj/bag", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/egg", NodeStatus.DONE);
+            expected.put("PreparePicnic/egg/make", NodeStatus.DONE);
+            expected.put("PreparePicnic/egg/make/water", NodeStatus.DONE);
+            expected.put("PreparePicnic/egg/make/boil", NodeStatus.DONE);
+            expected.put("PreparePicnic/egg/make/slice", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/egg/make/egg", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/egg/make/salt", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/egg/make/pickles", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/egg/make/press", NodeStatus.DONE);
+            expected.put("PreparePicnic/egg/cut", NodeStatus.SUCCEEDED);
+            expected.put("PreparePicnic/egg/bag", NodeStatus.SUCCEEDED);
+            f.assertStatuses(expected);
+            assertEquals("pbj", f.node("PreparePicnic/pbj/make").decomposition().recipe().id());
+            assertEquals("egg", f.node("PreparePicnic/egg/make").decomposition().recipe().id());
+            // bag2[cut sandwich[bread4[;],bread3[;boiled sliced egg1,salt,pickles]]]
+            Object pbj = f.runtime.get(f.runtime.get(f.engine.goal().self(), "pbj"), "contents");
+            Object egg = f.runtime.get(f.runtime.get(f.engine.goal().self(), "egg"), "contents");
+            assertEquals(true, f.runtime.toJava(f.runtime.get(pbj, "isCut")));
+            assertEquals(true, f.runtime.toJava(f.runtime.get(egg, "isCut")));
+            assertEquals(3, f.runtime.keys(f.runtime.get(f.runtime.get(egg, "bottom"), "addables")).size());
+            assertTrue(f.events(EngineEvents.ScriptError.class).isEmpty(), f.events(EngineEvents.ScriptError.class)::toString);
         }
     }
 }
