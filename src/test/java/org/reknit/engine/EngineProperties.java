@@ -60,12 +60,22 @@ class EngineProperties {
             }
             if (r instanceof StepResult.StepLimit s) assertEquals(maxSteps, s.steps());
             assertTrue(f.engine.primitivesRun() <= maxSteps, "seed " + seed);
-            List<NodeStatus> goalVerdicts = new ArrayList<>();
-            for (EngineEvents.Finished e : f.events(EngineEvents.Finished.class)) {
-                if (e.node().id() == f.engine.goal().serial()) goalVerdicts.add(e.status());
+            // A failed attempt of the goal may be retried with another recipe (CETask's retry: the attempt keeps its
+            // FAILED verdict); what must never happen is a verdict after SUCCEEDED, or a second verdict without a retry.
+            List<Object> goalHistory = new ArrayList<>();
+            for (Object e : f.events(Object.class)) {
+                if (e instanceof EngineEvents.Finished fin && fin.node().id() == f.engine.goal().serial()) goalHistory.add(fin.status());
+                if (e instanceof EngineEvents.Retried ret && ret.node().id() == f.engine.goal().serial()) goalHistory.add("retried");
             }
-            assertFalse(goalVerdicts.contains(NodeStatus.SUCCEEDED) && goalVerdicts.contains(NodeStatus.FAILED),
-                    () -> "seed " + seed + ": the goal succeeded and failed " + goalVerdicts);
+            for (int i = 0; i < goalHistory.size(); i++) {
+                Object h = goalHistory.get(i);
+                boolean last = i == goalHistory.size() - 1;
+                if (h == NodeStatus.SUCCEEDED) {
+                    assertTrue(last, () -> "seed " + seed + ": the goal succeeded and then " + goalHistory);
+                } else if (h == NodeStatus.FAILED && !last) {
+                    assertEquals("retried", goalHistory.get(i + 1), () -> "seed " + seed + ": the goal failed and then " + goalHistory);
+                }
+            }
         }
     }
 
