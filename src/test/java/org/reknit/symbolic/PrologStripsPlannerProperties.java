@@ -24,46 +24,32 @@ class PrologStripsPlannerProperties {
 
     @Property(tries = 150)
     void plansValidateAndAreShortestAndNoPlanIsTrue(@ForAll("seeds") long seed) {
-        PlanningProblem problem = RandomProblems.generate(seed);
-        BreadthFirstReference.Answer reference = BreadthFirstReference.solve(problem, 100_000);
-        PlanResult result = planner.plan(problem, ROOMY);
-        String context = "seed " + seed + ": " + result + " reference " + reference;
-        if (reference.solvable()) {
-            assertEquals(Status.FOUND, result.status(), context);
-            assertTrue(PlanValidator.validate(problem, result.plan()).ok(), context);
-            assertEquals(reference.shortest(), result.plan().size(), context);
-        } else {
-            assertEquals(Status.NO_PLAN, result.status(), context);
-        }
+        agreesWithTheReference(planner, RandomProblems.generate(seed), seed, true);
     }
 
     @Property(tries = 60)
     void withDerivedPredicatesPlansAreShortestAndNoPlanIsTrue(@ForAll("seeds") long seed) {
-        PlanningProblem problem = RandomProblems.generateWithRules(seed);
-        BreadthFirstReference.Answer reference = BreadthFirstReference.solve(problem, 100_000);
-        PlanResult result = planner.plan(problem, ROOMY);
-        String context = "seed " + seed + ": " + result + " reference " + reference;
-        if (reference.solvable()) {
-            assertEquals(Status.FOUND, result.status(), context);
-            assertEquals(reference.shortest(), result.plan().size(), context);
-        } else {
-            assertEquals(Status.NO_PLAN, result.status(), context);
-        }
+        agreesWithTheReference(planner, RandomProblems.generateWithRules(seed), seed, false);
     }
 
     @Property(tries = 150)
     void astarPlansValidateAndAreShortestAndNoPlanIsTrue(@ForAll("seeds") long seed) {
         for (PlanningProblem problem : java.util.List.of(RandomProblems.generate(seed), RandomProblems.generateWithRules(seed))) {
-            BreadthFirstReference.Answer reference = BreadthFirstReference.solve(problem, 100_000);
-            PlanResult result = astar.plan(problem, ROOMY);
-            String context = "seed " + seed + ": " + result + " reference " + reference;
-            if (reference.solvable()) {
-                assertEquals(Status.FOUND, result.status(), context);
-                assertTrue(PlanValidator.validate(problem, result.plan()).ok(), context);
-                assertEquals(reference.shortest(), result.plan().size(), context);
-            } else {
-                assertEquals(Status.NO_PLAN, result.status(), context);
-            }
+            agreesWithTheReference(astar, problem, seed, true);
+        }
+    }
+
+    /** Found with the shortest length (and, with {@code validate}, valid when simulated) exactly when the reference finds one. */
+    private static void agreesWithTheReference(PrologStripsPlanner searcher, PlanningProblem problem, long seed, boolean validate) {
+        BreadthFirstReference.Answer reference = BreadthFirstReference.solve(problem, 100_000);
+        PlanResult result = searcher.plan(problem, ROOMY);
+        String context = "seed " + seed + ": " + result + " reference " + reference;
+        if (reference.solvable()) {
+            assertEquals(Status.FOUND, result.status(), context);
+            if (validate) assertTrue(PlanValidator.validate(problem, result.plan()).ok(), context);
+            assertEquals(reference.shortest(), result.plan().size(), context);
+        } else {
+            assertEquals(Status.NO_PLAN, result.status(), context);
         }
     }
 
