@@ -81,6 +81,17 @@ public final class Problems {
                 "passable(D) :- open(D), \\+ locked(D).", Set.of("passable/1"));
     }
 
+    /** Walking through the door needs the derived passable(D) in the operator's precondition. */
+    public static PlanningProblem derivedDoorWalk() {
+        return new PlanningProblem(Strips.objects("Door door1", "Room hall lab"),
+                List.of(Strips.op("unlock", "d:Door", "locked(?d)", "", "locked(?d)"),
+                        Strips.op("open", "d:Door", "not locked(?d), not open(?d)", "open(?d)", ""),
+                        Strips.op("walk", "d:Door r:Room", "passable(?d), at(robot, hall)", "at(robot, ?r)",
+                                "at(robot, hall)")),
+                Strips.state("locked(door1), at(robot, hall)"), Strips.literals("at(robot, lab)"),
+                "passable(D) :- open(D), \\+ locked(D).", Set.of("passable/1"));
+    }
+
     /** Two locked doors; some door must be open while no door is locked (existential and negative-only variables). */
     public static PlanningProblem existentialDoors() {
         return Strips.problem(Strips.objects("Door door1 door2"), doorOperators(), "locked(door1), locked(door2)",

@@ -79,13 +79,7 @@ class PrologStripsPlannerTest {
 
     @Test
     void derivedPredicateInAPreconditionGatesTheOperator() {
-        PlanningProblem p = new PlanningProblem(Strips.objects("Door door1", "Room hall lab"),
-                List.of(Strips.op("unlock", "d:Door", "locked(?d)", "", "locked(?d)"),
-                        Strips.op("open", "d:Door", "not locked(?d), not open(?d)", "open(?d)", ""),
-                        Strips.op("walk", "d:Door r:Room", "passable(?d), at(robot, hall)", "at(robot, ?r)",
-                                "at(robot, hall)")),
-                Strips.state("locked(door1), at(robot, hall)"), Strips.literals("at(robot, lab)"),
-                "passable(D) :- open(D), \\+ locked(D).", Set.of("passable/1"));
+        PlanningProblem p = Problems.derivedDoorWalk();
         assertPlan("[unlock(door1), open(door1), walk(door1,lab)]", plan(p));
     }
 
