@@ -25,14 +25,14 @@ import org.reknit.trace.EventStream;
  * A mixed-initiative session on a task model, with the rules of CETask's Guide: several top-level goals
  * with one focus; the user's turns ({@link #task}, {@link #done}, {@link #answer}, {@link #by},
  * {@link #yes}, {@link #no}) each return a typed {@link Turn}, after which the system takes its own turn
- * (it proposes, or executes what was accepted); {@link #next()} gives typed {@link Advice}. Who does what
+ * (it proposes, or executes what was accepted); {@link #next()} gives typed {@link Reply.Advice}. Who does what
  * follows CETask: a primitive whose {@code external} is true is the user's, false the system's; the system
  * offers only tasks it has a grounding script for and all inputs of. Every turn and reply goes through the
  * one event stream ({@link #subscribe}).
  * <pre>
  *   try (Interaction i = Interaction.open(loaded, InteractionOptions.trusted())) {
  *       i.task("Borrow", Map.of());
- *       Advice a = i.next().advice().orElseThrow();   // "Please go to the library."
+ *       Reply.Advice a = i.next().advice().orElseThrow();   // "Please go to the library."
  *   }
  * </pre>
  */
@@ -496,7 +496,7 @@ public final class Interaction implements AutoCloseable {
             if (canUser(n)) {
                 boolean optional = tree.isOptional(n);
                 propose(n);
-                say(new Advice.UserShouldDo(n, optional, phrasing.sentence(optional ? "optional@word" : "please@word", say(n), false)));
+                say(new Reply.Advice.UserShouldDo(n, optional, phrasing.sentence(optional ? "optional@word" : "please@word", say(n), false)));
                 return;
             }
         }
@@ -504,7 +504,7 @@ public final class Interaction implements AutoCloseable {
             for (var input : n.task().inputs()) {
                 if (runtime.isUndefined(runtime.get(n.self(), input.name()))) {
                     propose(n);
-                    say(new Advice.InputMissing(n, input.name(),
+                    say(new Reply.Advice.InputMissing(n, input.name(),
                             phrasing.sentence("what@word", phrasing.describe(n.task(), input.name(), true), true)));
                     return;
                 }
@@ -522,16 +522,16 @@ public final class Interaction implements AutoCloseable {
             } else {
                 List<String> ids = new ArrayList<>();
                 for (Recipe r : choices) ids.add(r.id());
-                say(new Advice.ChooseRecipe(n, ids, phrasing.sentence("how@word", say(n), true)));
+                say(new Reply.Advice.ChooseRecipe(n, ids, phrasing.sentence("how@word", say(n), true)));
             }
             return;
         }
         Node focus = tree.focus();
         if (focus != null && tree.hasLiveDescendants(focus)) {
-            say(new Advice.Continue(focus, phrasing.sentence("lets@word", say(focus), false)));
+            say(new Reply.Advice.Continue(focus, phrasing.sentence("lets@word", say(focus), false)));
             propose(focus);
         } else {
-            say(new Advice.NothingLeft(focus == null, word(focus == null ? "nofocus@word" : "nonext@word")));
+            say(new Reply.Advice.NothingLeft(focus == null, word(focus == null ? "nofocus@word" : "nonext@word")));
             propose(null);
         }
     }
@@ -608,7 +608,7 @@ public final class Interaction implements AutoCloseable {
                 executeBySystem(n);
                 updateFocus();
             } else {
-                say(new Advice.ProposeExecute(n, phrasing.sentence("shall@word", say(n), true)));
+                say(new Reply.Advice.ProposeExecute(n, phrasing.sentence("shall@word", say(n), true)));
                 propose(n);
             }
             break;

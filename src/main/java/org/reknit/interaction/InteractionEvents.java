@@ -49,7 +49,7 @@ public final class InteractionEvents {
         public String text() { return reply.text(); }
 
         /** {@return true for advice (what should happen next)} */
-        public boolean advice() { return reply instanceof Advice; }
+        public boolean advice() { return reply instanceof Reply.Advice; }
     }
 
     /**

@@ -40,8 +40,8 @@ public record Turn(Kind kind, Node task, List<Reply> replies) {
     }
 
     /** {@return the last advice given in this turn, if any} */
-    public Optional<Advice> advice() {
-        for (int i = replies.size() - 1; i >= 0; i--) if (replies.get(i) instanceof Advice a) return Optional.of(a);
+    public Optional<Reply.Advice> advice() {
+        for (int i = replies.size() - 1; i >= 0; i--) if (replies.get(i) instanceof Reply.Advice a) return Optional.of(a);
         return Optional.empty();
     }
 }

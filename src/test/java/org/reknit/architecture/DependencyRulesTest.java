@@ -73,19 +73,9 @@ class DependencyRulesTest {
         assertEquals(List.of(), Cycles.of(graph.packageEdges()));
     }
 
-    /**
-     * Cycles known and not broken yet, each with why; this list only shrinks. Advice extends the sealed Reply,
-     * which must name it in its permits clause; no code of Reply uses it. Ending it means moving Advice into
-     * Reply's file, which renames a public type of the dialogue API ({@code Reply.Advice}, docs/INTERACTION.md).
-     */
-    private static final List<Set<String>> KNOWN_CYCLES = List.of(
-            Set.of("org/reknit/interaction/Advice", "org/reknit/interaction/Reply"));
-
     @Test
     void noClassCycle() {
-        List<Set<String>> cycles = new ArrayList<>(Cycles.of(graph.edges()));
-        cycles.removeAll(KNOWN_CYCLES);
-        assertEquals(List.of(), cycles);
+        assertEquals(List.of(), Cycles.of(graph.edges()));
     }
 
     /**

@@ -55,27 +55,27 @@ class InteractionTest {
             assertEquals(Turn.Kind.STARTED, start.kind());
             assertEquals("Let's start to achieve Shop.", start.replies().get(0).text());
 
-            Advice please = i.next().advice().orElseThrow();
-            InteractionTestSupport.assertAdvice(Advice.UserShouldDo.class, "Please execute Enter.", please);
+            Reply.Advice please = i.next().advice().orElseThrow();
+            InteractionTestSupport.assertAdvice(Reply.Advice.UserShouldDo.class, "Please execute Enter.", please);
             assertEquals(Turn.Kind.DONE, i.done(null, Map.of()).kind());
 
-            Advice ask = i.next().advice().orElseThrow();
-            InteractionTestSupport.assertAdvice(Advice.InputMissing.class, "What is the Pick item?", ask);
-            assertEquals("item", ((Advice.InputMissing) ask).slot());
+            Reply.Advice ask = i.next().advice().orElseThrow();
+            InteractionTestSupport.assertAdvice(Reply.Advice.InputMissing.class, "What is the Pick item?", ask);
+            assertEquals("item", ((Reply.Advice.InputMissing) ask).slot());
             Turn answered = i.answer("item", "milk");
             assertEquals(Turn.Kind.MATCHED, answered.kind());
-            InteractionTestSupport.assertAdvice(Advice.ProposeExecute.class, "Shall I execute Pick on milk?",
+            InteractionTestSupport.assertAdvice(Reply.Advice.ProposeExecute.class, "Shall I execute Pick on milk?",
                     answered.advice().orElseThrow());
             assertEquals(List.of("Ok.", "Done execute Pick on milk."), i.yes().replies().stream().map(Reply::text).toList());
             assertEquals("milk", i.text(i.eval("picked")));
 
-            Advice how = i.next().advice().orElseThrow();
-            Advice.ChooseRecipe choose = assertInstanceOf(Advice.ChooseRecipe.class, how);
+            Reply.Advice how = i.next().advice().orElseThrow();
+            Reply.Advice.ChooseRecipe choose = assertInstanceOf(Reply.Advice.ChooseRecipe.class, how);
             assertEquals(List.of("cash", "card"), choose.choices());
             assertEquals("How do you want to achieve Pay on milk?", choose.text());
 
             assertEquals(Turn.Kind.CHOSEN, i.by("card").kind());
-            InteractionTestSupport.assertAdvice(Advice.ProposeExecute.class, "Shall I execute Swipe?", i.next().advice().orElseThrow());
+            InteractionTestSupport.assertAdvice(Reply.Advice.ProposeExecute.class, "Shall I execute Swipe?", i.next().advice().orElseThrow());
 
             Turn yes = i.yes();
             assertEquals(List.of("Ok.", "Done execute Swipe.", "Completed achieve Shop on milk."),
@@ -147,7 +147,7 @@ class InteractionTest {
             i.yes();
             i.next();
             i.by("cash");
-            InteractionTestSupport.assertAdvice(Advice.ProposeExecute.class, "Shall I execute Coins?", i.next().advice().orElseThrow());
+            InteractionTestSupport.assertAdvice(Reply.Advice.ProposeExecute.class, "Shall I execute Coins?", i.next().advice().orElseThrow());
             Turn no = i.no();
             assertEquals(Turn.Kind.REJECTED, no.kind());
             assertEquals("Coins", no.task().taskId());

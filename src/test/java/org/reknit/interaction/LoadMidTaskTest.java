@@ -42,7 +42,7 @@ class LoadMidTaskTest {
             assertSame(errand, i.tops().get(0), "the tree stays");
             assertEquals(42.0, ((Number) i.runtime().toJava(i.eval("counter"))).doubleValue(), "the global scope stays");
             assertEquals("hello", i.runtime().toJava(i.eval("greeting")), "the new model's init script ran");
-            assertInstanceOf(Advice.ProposeExecute.class, i.next().advice().orElseThrow(), "Pay is still proposed");
+            assertInstanceOf(Reply.Advice.ProposeExecute.class, i.next().advice().orElseThrow(), "Pay is still proposed");
             Node greet = i.task("Greet", Map.of()).task();
             assertEquals(2, i.tops().size());
             assertTrue(i.tops().contains(greet));

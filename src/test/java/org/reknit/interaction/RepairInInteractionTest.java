@@ -33,13 +33,13 @@ class RepairInInteractionTest {
             assertEquals(org.reknit.engine.BreakdownKind.PRECONDITION, repaired.kind());
             assertTrue(repaired.why().contains("precondition"), repaired.why());
 
-            Advice please = i.next().advice().orElseThrow();
-            Advice.UserShouldDo user = assertInstanceOf(Advice.UserShouldDo.class, please);
+            Reply.Advice please = i.next().advice().orElseThrow();
+            Reply.Advice.UserShouldDo user = assertInstanceOf(Reply.Advice.UserShouldDo.class, please);
             assertEquals("Unlock", user.task().taskId());
             assertTrue(user.task().isRepairStep(), "the user is asked to do the plan's step");
 
-            Advice open = i.done(null, Map.of()).advice().orElseThrow();
-            Advice.ProposeExecute system = assertInstanceOf(Advice.ProposeExecute.class, open);
+            Reply.Advice open = i.done(null, Map.of()).advice().orElseThrow();
+            Reply.Advice.ProposeExecute system = assertInstanceOf(Reply.Advice.ProposeExecute.class, open);
             assertEquals("Open", system.task().taskId());
             assertTrue(system.task().isRepairStep());
         }
@@ -85,7 +85,7 @@ class RepairInInteractionTest {
                     Reply.Repaired second = repairs(again).get(0);
                     assertEquals("Enter", second.broken().taskId());
                     assertEquals(List.of("open(door)"), second.plan());
-                    Advice.ProposeExecute open = assertInstanceOf(Advice.ProposeExecute.class, again.advice().orElseThrow());
+                    Reply.Advice.ProposeExecute open = assertInstanceOf(Reply.Advice.ProposeExecute.class, again.advice().orElseThrow());
                     assertEquals(2, open.task().repairNumber());
                 } else {
                     Reply.NotRepaired no = again.replies().stream().filter(r -> r instanceof Reply.NotRepaired)
@@ -110,7 +110,7 @@ class RepairInInteractionTest {
             assertEquals(org.reknit.engine.BreakdownKind.POSTCONDITION, r.kind());
             assertEquals("Print", r.broken().taskId());
             assertEquals(List.of("loadPaper(printer1)", "print(doc1,printer1)"), r.plan());
-            assertEquals("LoadPaper", assertInstanceOf(Advice.ProposeExecute.class, yes.advice().orElseThrow()).task().taskId());
+            assertEquals("LoadPaper", assertInstanceOf(Reply.Advice.ProposeExecute.class, yes.advice().orElseThrow()).task().taskId());
             for (int turn = 0; turn < 6 && !i.tree().isDone(i.tops().get(0)); turn++) {
                 i.next();
                 i.yes();

@@ -30,7 +30,7 @@ class UserDoneTest {
     private static Node repairedUnlock(Interaction i) {
         i.task("Deliver", Map.of("door", new Interaction.Js("world.door")));
         i.yes();
-        Advice.UserShouldDo please = assertInstanceOf(Advice.UserShouldDo.class, i.next().advice().orElseThrow());
+        Reply.Advice.UserShouldDo please = assertInstanceOf(Reply.Advice.UserShouldDo.class, i.next().advice().orElseThrow());
         assertEquals("Unlock", please.task().taskId());
         return please.task();
     }
@@ -43,7 +43,7 @@ class UserDoneTest {
             assertEquals(Turn.Kind.DONE, done.kind());
             assertEquals(Boolean.FALSE, i.runtime().toJava(i.eval("world.door.locked")), "the script ran");
             assertTrue(i.tree().isDone(unlock), i.status());
-            assertEquals("Open", assertInstanceOf(Advice.ProposeExecute.class, done.advice().orElseThrow()).task().taskId());
+            assertEquals("Open", assertInstanceOf(Reply.Advice.ProposeExecute.class, done.advice().orElseThrow()).task().taskId());
         }
     }
 
@@ -60,13 +60,13 @@ class UserDoneTest {
             Reply.Repaired again = (Reply.Repaired) done.replies().get(1);
             assertEquals(List.of("unlock(door)"), again.plan());
             assertEquals(2, unlock.children().get(0).repairNumber(), i.status());
-            assertEquals("Unlock", assertInstanceOf(Advice.UserShouldDo.class, i.next().advice().orElseThrow()).task().taskId());
+            assertEquals("Unlock", assertInstanceOf(Reply.Advice.UserShouldDo.class, i.next().advice().orElseThrow()).task().taskId());
         }
         try (Interaction i = Interaction.open(new ModelLoader().loadString("errand.xml", xml), InteractionOptions.sandboxed())) {
             repairedUnlock(i);
             i.eval("world.door.locked = false"); // the host observed the person unlock
             Turn next = i.next();
-            assertEquals("Open", assertInstanceOf(Advice.ProposeExecute.class, next.advice().orElseThrow()).task().taskId(),
+            assertEquals("Open", assertInstanceOf(Reply.Advice.ProposeExecute.class, next.advice().orElseThrow()).task().taskId(),
                     next.replies() + "\n" + i.status());
         }
     }
