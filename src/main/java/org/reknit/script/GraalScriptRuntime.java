@@ -54,7 +54,7 @@ public final class GraalScriptRuntime implements ScriptRuntime {
         this.executor = new TimedExecutor(context, failures, watchdog);
         this.values = new ValueBridge(context, helpers, executor);
         try {
-            this.world = new WorldGraph(context, executor);
+            this.world = new WorldGraph(context, executor, policy.trusted());
         } catch (RuntimeException e) {
             context.close(true);
             throw e;

@@ -32,6 +32,7 @@ final class WorldGraph {
     /** ECMAScript 5, because trusted scripts run with Nashorn compatibility (no Map, no Reflect, no Symbol there). */
     private static final String SOURCE = """
             (function (hostCheck) {
+              if (hostCheck === null) hostCheck = function (x) { return false; };
               var g = (function () { return this; })();
               var getNames = Object.getOwnPropertyNames, getSymbols = Object.getOwnPropertySymbols,
                   describe = Object.getOwnPropertyDescriptor, getProto = Object.getPrototypeOf,
@@ -41,8 +42,11 @@ final class WorldGraph {
                   BigIntType = typeof BigInt === 'function' ? BigInt : null, objectProto = Object.prototype,
                   arrayProto = Array.prototype, functionProto = Function.prototype,
                   isView = typeof ArrayBuffer === 'function' ? ArrayBuffer.isView : null,
-                  methodCall = Function.prototype.call, bind = Function.prototype.bind;
+                  methodCall = Function.prototype.call, bind = Function.prototype.bind,
+                  MapType = typeof Map === 'function' ? Map : null;
               function uncurry(m) { return methodCall.call(bind, methodCall, m); }
+              var mapGet = MapType && uncurry(MapType.prototype.get), mapSet = MapType && uncurry(MapType.prototype.set),
+                  mapHas = MapType && uncurry(MapType.prototype.has);
               var own = uncurry(Object.prototype.hasOwnProperty), push = uncurry(Array.prototype.push),
                   charAt = uncurry(String.prototype.charCodeAt), lastIndexOf = uncurry(String.prototype.lastIndexOf),
                   indexOf = uncurry(String.prototype.indexOf), substring = uncurry(String.prototype.substring);
@@ -80,12 +84,14 @@ final class WorldGraph {
               }
 
               // The built-ins as they are now, before any model script: a value that is one of them is written by name.
-              var builtinList = [], builtinByName = create(null), builtinGlobals = create(null);
+              var builtinList = [], builtinByName = create(null), builtinGlobals = create(null),
+                  builtinByValue = MapType && new MapType();
               function builtin(v, name) {
                 if (!isObject(v) || builtinByName[name] !== undefined) return;
                 push(builtinList, v);
                 push(builtinList, name);
                 builtinByName[name] = v;
+                if (builtinByValue && !mapHas(builtinByValue, v)) mapSet(builtinByValue, v, name);
               }
               builtin(g, 'globalThis');
               var globalNames = getNames(g), i;
@@ -97,7 +103,9 @@ final class WorldGraph {
                 var pd = typeof gd.value === 'function' ? describe(gd.value, 'prototype') : undefined;
                 if (pd && own(pd, 'value')) builtin(pd.value, globalNames[i] + '.prototype');
               }
+              /** The first name of a built-in; a Map lookup where there are Maps, else a search of the list. */
               function builtinName(v) {
+                if (builtinByValue) return mapHas(builtinByValue, v) ? mapGet(builtinByValue, v) : null;
                 for (var i = 0; i < builtinList.length; i += 2) if (builtinList[i] === v) return builtinList[i + 1];
                 return null;
               }
@@ -220,18 +228,21 @@ final class WorldGraph {
               function walked(v) {
                 return isObject(v) && !hostCheck(v) && builtinName(v) === null && (typeof v === 'function' || isArray(v) || exotic(v) === null);
               }
-              /** For the walk after the init scripts: [object, path, ...] of o's data properties and prototype. */
-              function children(o, path) {
+              /**
+               * For the walk after the init scripts: [object, path, ...] of o's data properties and prototype not yet
+               * {@code seen} ({@code walked} is a function of the value alone, so a value seen is not looked at again).
+               */
+              function children(o, path, seen) {
                 var out = [], keys = getNames(o);
                 for (var k = 0; k < keys.length; k++) {
                   var d = describe(o, keys[k]);
-                  if (d && own(d, 'value') && walked(d.value)) {
+                  if (d && own(d, 'value') && !seen(d.value) && walked(d.value)) {
                     push(out, d.value);
                     push(out, child(path, keys[k]));
                   }
                 }
                 var proto = getProto(o);
-                if (walked(proto)) { push(out, proto); push(out, path + '.__proto__'); }
+                if (!seen(proto) && walked(proto)) { push(out, proto); push(out, path + '.__proto__'); }
                 return out;
               }
               function globalRoots() {
@@ -241,6 +252,32 @@ final class WorldGraph {
                   if (own(d, 'value') && walked(d.value)) { push(out, d.value); push(out, names[i]); }
                 }
                 return out;
+              }
+
+              /**
+               * The walk after the init scripts, breadth first from the model's globals: each object the first time it
+               * is found, with that path, in {@code initWorld} (object, path, object, path...). A failure (a Proxy's
+               * trap) ends it; what was found until then stays.
+               */
+              var initWorld = [];
+              function remember() {
+                var found = [], byValue = MapType && new MapType();
+                initWorld = found;
+                function seen(v) {
+                  if (byValue) return mapHas(byValue, v);
+                  for (var i = 0; i < found.length; i += 2) if (found[i] === v) return true;
+                  return false;
+                }
+                function note(more) {
+                  for (var i = 0; i + 1 < more.length; i += 2) {
+                    if (seen(more[i])) continue;
+                    if (byValue) mapSet(byValue, more[i], true);
+                    push(found, more[i]);
+                    push(found, more[i + 1]);
+                  }
+                }
+                note(globalRoots());
+                for (var next = 0; next < found.length; next += 2) note(children(found[next], found[next + 1], seen));
               }
 
               /** Rebuilds a written world; {@code known[i]} is the object of entry i the init scripts made again, or undefined. */
@@ -299,8 +336,8 @@ final class WorldGraph {
                 return out;
               }
               return { builtinMember: builtinMember, inspect: inspect,
-                       inspectGlobals: inspectGlobals, inspectRoot: inspectRoot, children: children,
-                       globalRoots: globalRoots, read: read, newArray: function () { return []; } };
+                       inspectGlobals: inspectGlobals, inspectRoot: inspectRoot, remember: remember,
+                       initWorld: function () { return initWorld; }, read: read, newArray: function () { return []; } };
             })
             """;
 
@@ -317,22 +354,26 @@ final class WorldGraph {
             """;
 
     private static final ObjectMapper JSON = new ObjectMapper();
+    /** One Source each for the JVM: the shared engine parses them once, every new context reuses the parse. */
+    private static final Source GRAPH = Source.newBuilder("js", SOURCE, "reknit-world-graph.js").internal(true).buildLiteral();
+    private static final Source HOST = Source.newBuilder("js", HOST_CHECK, "reknit-world-host.js").internal(true).buildLiteral();
 
     private final TimedExecutor executor;
     private final Value graph;
     /**
      * What the init scripts made, by identity (a polyglot {@link Value} of a JS object equals another of the same
-     * object; the JS side never hands over a built-in or a wrapper object) and by path; empty until
-     * {@link #rememberInitWorld()}.
+     * object; the JS side never hands over a built-in or a wrapper object) and by path: the JS side's walk
+     * ({@link #rememberInitWorld()}), brought over only when a snapshot is written or read ({@link #fetchKnown()}).
      */
     private final Map<Value, String> knownPaths = new HashMap<>();
     private final Map<String, Value> knownObjects = new HashMap<>();
+    private boolean knownFetched;
 
-    WorldGraph(Context context, TimedExecutor executor) {
+    /** @param trusted whether Java objects can exist (the sandbox has none: no check is made there) */
+    WorldGraph(Context context, TimedExecutor executor, boolean trusted) {
         this.executor = executor;
-        Value hostCheck = context.eval(Source.newBuilder("js", HOST_CHECK, "reknit-world-host.js").internal(true).buildLiteral());
-        Value maker = context.eval(Source.newBuilder("js", SOURCE, "reknit-world-graph.js").internal(true).buildLiteral());
-        this.graph = maker.execute(hostCheck);
+        Value hostCheck = trusted ? context.eval(HOST) : null;
+        this.graph = context.eval(GRAPH).execute(hostCheck);
     }
 
     private Value call(String origin, String function, Object... arguments) {
@@ -345,33 +386,31 @@ final class WorldGraph {
     /**
      * Notes what the init scripts made: every object reachable from the model's globals, by the first path found.
      * A world that cannot be walked (a trap that throws or loops) does not stop the run: the walk stops at the first
-     * failure, and a snapshot of this session is refused then, saying why.
+     * failure, and a snapshot of this session is refused then, saying why. Every session does this after its init
+     * scripts, so it is one call, the walk staying on the JS side until a snapshot needs it.
      */
     void rememberInitWorld() {
         knownPaths.clear();
         knownObjects.clear();
+        knownFetched = false;
         walkProblem = null;
-        String origin = "remembering the world the init scripts made";
-        ArrayDeque<Value> queue = new ArrayDeque<>();
         try {
-            visit(call(origin, "globalRoots"), queue);
-            while (!queue.isEmpty()) {
-                Value o = queue.poll();
-                visit(call(origin, "children", o, knownPaths.get(o)), queue);
-            }
+            call("remembering the world the init scripts made", "remember");
         } catch (ScriptFailure f) {
             walkProblem = f.getMessage();
         }
     }
 
-    private void visit(Value found, ArrayDeque<Value> queue) {
+    /** The JS side's walk as maps, brought over at the first write or read after {@link #rememberInitWorld()}. */
+    private void fetchKnown() {
+        if (knownFetched) return;
+        knownFetched = true;
+        Value found = call("remembering the world the init scripts made", "initWorld");
         for (long i = 0; i + 1 < found.getArraySize(); i += 2) {
             Value v = found.getArrayElement(i);
-            if (knownPaths.containsKey(v)) continue;
             String path = found.getArrayElement(i + 1).asString();
             knownPaths.put(v, path);
             knownObjects.put(path, v);
-            queue.add(v);
         }
     }
 
@@ -383,6 +422,7 @@ final class WorldGraph {
     JsonNode write(List<String> labels, List<Object> roots) {
         if (walkProblem != null) throw new WorldNotKept("the world the init scripts made could not be walked: " + walkProblem);
         try {
+            fetchKnown();
             return new Writer(labels, roots).written();
         } catch (ScriptFailure f) {
             throw new WorldNotKept("the world could not be read: " + f.getMessage());
@@ -471,6 +511,7 @@ final class WorldGraph {
      */
     List<Object> read(JsonNode world) {
         String origin = "restoring the world of a snapshot";
+        fetchKnown();
         Value known = call(origin, "newArray");
         JsonNode objects = world.path("objects");
         for (int i = 0; i < objects.size(); i++) {
