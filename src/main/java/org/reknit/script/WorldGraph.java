@@ -224,60 +224,74 @@ final class WorldGraph {
               function inspectRoot(v, label) {
                 return answer(function (found) { return value(v, label, found); });
               }
-              /** What the walk after the init scripts notes: the model's objects, arrays and functions. */
-              function walked(v) {
-                return isObject(v) && !hostCheck(v) && builtinName(v) === null && (typeof v === 'function' || isArray(v) || exotic(v) === null);
-              }
               /**
-               * For the walk after the init scripts: [object, path, ...] of o's data properties and prototype not yet
-               * {@code seen} ({@code walked} is a function of the value alone, so a value seen is not looked at again).
+               * The walk after the init scripts notes the model's objects, arrays and functions reachable from its
+               * globals, each by the first path found breadth first, without going into a Date, a Map or another
+               * object with internal slots ({@code exotic}). Every session makes it, few take a snapshot, and the brand
+               * checks (a thrown TypeError each) were most of its cost: so {@code remember} records the graph as it
+               * is, going into every object but typed arrays, and {@code initWorld} makes the walk from that record
+               * when a snapshot needs it, with the checks. Both see the graph of the time after the init scripts.
                */
-              function children(o, path, seen) {
-                var out = [], keys = getNames(o);
-                for (var k = 0; k < keys.length; k++) {
-                  var d = describe(o, keys[k]);
-                  if (d && own(d, 'value') && !seen(d.value) && walked(d.value)) {
-                    push(out, d.value);
-                    push(out, child(path, keys[k]));
-                  }
-                }
-                var proto = getProto(o);
-                if (!seen(proto) && walked(proto)) { push(out, proto); push(out, path + '.__proto__'); }
-                return out;
+              function candidate(v) {
+                return isObject(v) && !hostCheck(v) && builtinName(v) === null && !(isView !== null && isView(v));
               }
-              function globalRoots() {
-                var names = modelGlobals(), out = [];
+              function walked(v) {
+                return typeof v === 'function' || isArray(v) || exotic(v) === null;
+              }
+              /** objects[i], links[i] its [child index, key or null for the prototype, ...], roots [index, name, ...]. */
+              var record = { objects: [], links: [], roots: [] };
+              function remember() {
+                var objects = [], links = [], roots = [], byValue = MapType && new MapType();
+                record = { objects: objects, links: links, roots: roots };
+                function indexOf(v) {
+                  if (byValue) { var n = mapGet(byValue, v); return n === undefined ? -1 : n; }
+                  for (var i = 0; i < objects.length; i++) if (objects[i] === v) return i;
+                  return -1;
+                }
+                function noted(v) {
+                  var n = indexOf(v);
+                  if (n >= 0) return n;
+                  if (byValue) mapSet(byValue, v, objects.length);
+                  push(objects, v);
+                  return objects.length - 1;
+                }
+                var names = modelGlobals();
                 for (var i = 0; i < names.length; i++) {
                   var d = describe(g, names[i]);
-                  if (own(d, 'value') && walked(d.value)) { push(out, d.value); push(out, names[i]); }
+                  if (own(d, 'value') && candidate(d.value)) { push(roots, noted(d.value)); push(roots, names[i]); }
                 }
-                return out;
-              }
-
-              /**
-               * The walk after the init scripts, breadth first from the model's globals: each object the first time it
-               * is found, with that path, in {@code initWorld} (object, path, object, path...). A failure (a Proxy's
-               * trap) ends it; what was found until then stays.
-               */
-              var initWorld = [];
-              function remember() {
-                var found = [], byValue = MapType && new MapType();
-                initWorld = found;
-                function seen(v) {
-                  if (byValue) return mapHas(byValue, v);
-                  for (var i = 0; i < found.length; i += 2) if (found[i] === v) return true;
-                  return false;
-                }
-                function note(more) {
-                  for (var i = 0; i + 1 < more.length; i += 2) {
-                    if (seen(more[i])) continue;
-                    if (byValue) mapSet(byValue, more[i], true);
-                    push(found, more[i]);
-                    push(found, more[i + 1]);
+                for (var next = 0; next < objects.length; next++) {
+                  var o = objects[next], out = [], keys = getNames(o);
+                  // links grows one object at a time: a walk that a Proxy's trap ends keeps what it found.
+                  for (var k = 0; k < keys.length; k++) {
+                    var p = describe(o, keys[k]);
+                    if (p && own(p, 'value') && candidate(p.value)) { push(out, noted(p.value)); push(out, keys[k]); }
                   }
+                  var proto = getProto(o);
+                  if (candidate(proto)) { push(out, noted(proto)); push(out, null); }
+                  push(links, out);
                 }
-                note(globalRoots());
-                for (var next = 0; next < found.length; next += 2) note(children(found[next], found[next + 1], seen));
+              }
+              /** The walk from the record: [object, path, object, path...], breadth first, each object once. */
+              function initWorld() {
+                var objects = record.objects, links = record.links, roots = record.roots, out = [], paths = [],
+                    state = [];  // per index: undefined not looked at, 1 found, 2 not walked
+                function take(n, path) {
+                  if (state[n] === undefined) state[n] = walked(objects[n]) ? 0 : 2;
+                  if (state[n] !== 0) return;
+                  state[n] = 1;
+                  paths[n] = path;
+                  push(out, n);
+                }
+                for (var i = 0; i < roots.length; i += 2) take(roots[i], roots[i + 1]);
+                for (var q = 0; q < out.length; q++) {
+                  var n = out[q], l = links[n];
+                  if (!l) break;
+                  for (var k = 0; k < l.length; k += 2) take(l[k], l[k + 1] === null ? paths[n] + '.__proto__' : child(paths[n], l[k + 1]));
+                }
+                var found = [];
+                for (var j = 0; j < out.length; j++) { push(found, objects[out[j]]); push(found, paths[out[j]]); }
+                return found;
               }
 
               /** Rebuilds a written world; {@code known[i]} is the object of entry i the init scripts made again, or undefined. */
@@ -337,7 +351,7 @@ final class WorldGraph {
               }
               return { builtinMember: builtinMember, inspect: inspect,
                        inspectGlobals: inspectGlobals, inspectRoot: inspectRoot, remember: remember,
-                       initWorld: function () { return initWorld; }, read: read, newArray: function () { return []; } };
+                       initWorld: initWorld, read: read, newArray: function () { return []; } };
             })
             """;
 

@@ -104,6 +104,25 @@ class WorldGraphTest {
         }
     }
 
+    /**
+     * The walk after the init scripts does not go into a Date (or another object with internal slots): an object
+     * found first through one is known by its path through plain objects, and one found only through it is not known.
+     */
+    @Test
+    void theWalkAfterTheInitScriptsGoesAroundObjectsWithInternalSlots() {
+        String init = """
+                var world = { a: new Date(0), c: { deep: {} }, m: new Map() };
+                world.a.x = world.c.deep;
+                world.a.only = { through: 'the date' };
+                """;
+        try (GraalScriptRuntime js = started(init)) {
+            js.runGlobal("world.only = world.a.only; world.same = world.c.deep; delete world.a; delete world.m;", "run");
+            List<String> known = new java.util.ArrayList<>();
+            js.saveWorld(List.of(), List.of()).path("objects").forEach(o -> known.add(o.path("known").asText("-")));
+            assertEquals(List.of("world", "world.c", "-", "world.c.deep"), known);
+        }
+    }
+
     @Test
     void aWorldThatCannotBeWalkedDoesNotStopTheRunButItsSnapshotIsRefused() {
         try (GraalScriptRuntime js = started("var world = { hidden: new Proxy({}, { ownKeys: function () { throw new Error('no keys'); } }) };")) {
