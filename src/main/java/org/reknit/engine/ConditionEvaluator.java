@@ -81,7 +81,7 @@ final class ConditionEvaluator {
         }
         if (condition.kind() != Condition.Kind.APPLICABILITY) node.record(condition.kind(), value);
         else node.recordApplicability(recipe, value);
-        events.emit(new EngineEvents.ConditionEvaluated(node.ref(), condition.kind(),
+        if (events.hasListeners()) events.emit(new EngineEvents.ConditionEvaluated(node.ref(), condition.kind(),
                 recipe == null ? null : recipe.id(), value, strictSkip));
         return value;
     }

@@ -619,7 +619,7 @@ public final class Engine {
                 }
             }
         }
-        events.emit(new EngineEvents.Decomposed(n.ref(), recipe.id()));
+        if (events.hasListeners()) events.emit(new EngineEvents.Decomposed(n.ref(), recipe.id()));
         String conflict = bindings.propagate(n);
         if (conflict != null) {
             n.undoDecomposition();
@@ -691,7 +691,7 @@ public final class Engine {
         occurrences.occur(n);
         primitivesRun++;
         executed.add(n);
-        events.emit(new EngineEvents.Executed(n.ref(), primitivesRun, n.isRepairStep(), ran.script()));
+        if (events.hasListeners()) events.emit(new EngineEvents.Executed(n.ref(), primitivesRun, n.isRepairStep(), ran.script()));
         occurrences.judge(n, scriptFailure != null);
         if (n.verdict() == Verdict.FAILURE) {
             finished(n, scriptFailure != null ? "its grounding script failed: " + scriptFailure : "its postcondition is false");
@@ -792,7 +792,8 @@ public final class Engine {
     }
 
     private void finished(Node n, String reason) {
-        events.emit(new EngineEvents.Finished(n.ref(), n.status(), reason));
+        // Every step makes these events: none is built for a stream nobody listens to (a bare engine).
+        if (events.hasListeners()) events.emit(new EngineEvents.Finished(n.ref(), n.status(), reason));
     }
 
     // ---------------------------------------------------------------- the host drives

@@ -337,8 +337,23 @@ public final class Node {
     public boolean isStarted() {
         if (startedHere()) return true;
         if (decomposition == null) return false;
+        // The children first, by index and allocating nothing: the first child of a started recipe usually
+        // answers at once, and an unstarted one's children mostly have no steps of their own yet.
+        List<Node> children = decomposition.children();
+        boolean deeper = false;
+        for (int i = 0; i < children.size(); i++) {
+            Node c = children.get(i);
+            if (c.superseded || c.retried) continue;
+            if (c.startedHere()) return true;
+            deeper |= c.decomposition != null && !c.decomposition.children().isEmpty();
+        }
+        return deeper && startedBelow();
+    }
+
+    /** The whole subtree, depth first. */
+    private boolean startedBelow() {
         // A stack of iterators, not of nodes: copying each child list would cost the width of a recipe at
-        // every call, while the first child of a started recipe usually answers at once.
+        // every call.
         java.util.ArrayDeque<java.util.Iterator<Node>> todo = new java.util.ArrayDeque<>();
         todo.push(decomposition.children().iterator());
         while (!todo.isEmpty()) {
@@ -374,6 +389,12 @@ public final class Node {
      */
     public boolean isBlocked() {
         if (knownReleased()) return false;
+        if (parent == null || parent.knownReleased()) {
+            // The usual case, without a list: the walk asks about the children of a node it came down to.
+            if (ownPredecessorsBlock()) return true;
+            if (epoch != null) releasedIn = epoch.value();
+            return false;
+        }
         List<Node> unknown = new ArrayList<>();
         for (Node a = this; a != null && !a.knownReleased(); a = a.parent) unknown.add(a);
         for (int i = unknown.size() - 1; i >= 0; i--) {

@@ -58,7 +58,8 @@ final class TimedExecutor {
      * the outer call's budget. The hot path: two volatile writes and a CAS for the clock.
      */
     Value timed(String origin, int userLines, Access access, Value target, Object a, Object b) {
-        requireOpen();
+        // requireOpen() without its confinement check: enter() refuses another thread the same way.
+        if (closed) throw new ScriptRuntimeClosed();
         boolean entered = confinement.enter();
         try {
             return timedOnOneThread(origin, userLines, access, target, a, b);

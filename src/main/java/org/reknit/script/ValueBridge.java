@@ -76,6 +76,8 @@ final class ValueBridge {
             return true;
         }
         Value v = value(value);
+        // What get returns for an absent slot, the commonest undefined: known without two calls into the context.
+        if (v == helpers.undefined) return true;
         return v.isNull() && executor.timed(READING, 1, TimedExecutor.CALL1, helpers.isUndefined, v, null).asBoolean();
     }
 
@@ -84,6 +86,7 @@ final class ValueBridge {
             return false;
         }
         Value v = value(value);
+        if (v == helpers.undefined) return false;
         return v.isNull() && !executor.timed(READING, 1, TimedExecutor.CALL1, helpers.isUndefined, v, null).asBoolean();
     }
 

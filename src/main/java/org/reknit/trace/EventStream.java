@@ -29,6 +29,11 @@ public final class EventStream {
         listeners.remove(listener);
     }
 
+    /** Whether anyone listens: a hot path may then skip building an event nobody would see. */
+    public boolean hasListeners() {
+        return !listeners.isEmpty();
+    }
+
     public void emit(TraceEvent event) {
         for (EventListener l : listeners) l.on(event);
     }
