@@ -48,6 +48,7 @@ public final class RunLoop {
      */
     public End run(int maxSteps) {
         int taken = 0;
+        lastSteps = 0; // a call that pauses at once took no step, whatever the call before took
         while (true) {
             if (taken >= maxSteps) return new End(RunOutcome.PAUSED, "paused after " + taken + " engine steps");
             StepResult r = engine.step();

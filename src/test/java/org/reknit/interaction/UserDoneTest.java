@@ -74,7 +74,7 @@ class UserDoneTest {
     @Test
     void aScenarioTurnDoesTheRepairsUserStepAndTheRunSucceeds() {
         var loaded = new ModelLoader().load(List.of(ERRAND));
-        var scenario = ScenarioParser.parse(Path.of("src/test/resources/org/reknit/api/dialogue/errand.scenario.json"));
+        var scenario = ScenarioParser.parse(Path.of("models/errand.scenario.json"));
         try (Session s = Session.open(loaded, scenario, RunOptions.defaults())) {
             RunReport r = s.run();
             assertEquals(RunOutcome.SUCCEEDED, r.outcome(), r.reason());
