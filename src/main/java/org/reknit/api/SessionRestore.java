@@ -5,8 +5,8 @@ import java.util.List;
 
 import org.reknit.engine.Engine;
 import org.reknit.engine.EngineState;
-import org.reknit.model.TaskModel;
 import org.reknit.model.load.LoadResult;
+import org.reknit.model.load.ModelDigest;
 import org.reknit.repair.Repairer;
 import org.reknit.scenario.Scenario;
 import org.reknit.script.GraalScriptRuntime;
@@ -23,22 +23,15 @@ final class SessionRestore {
     static SessionSnapshot snapshot(LoadResult models, Scenario scenario, Engine engine, GraalScriptRuntime runtime,
                                     Repairer repairer, List<Integer> eventsRemaining, int turnsTaken, long stepsTaken,
                                     ReportBuilder report, List<RunReport.BreakdownReport> breakdowns) {
-        List<SessionSnapshot.ModelDigest> digests = new ArrayList<>();
-        for (TaskModel m : models.models()) {
-            String sha = models.digests().get(m.file());
-            if (sha == null) {
-                throw new SnapshotException(m.file() + ": the model was not read by ModelLoader, so a snapshot cannot name it by its digest");
-            }
-            digests.add(new SessionSnapshot.ModelDigest(m.file(), sha));
+        List<ModelDigest> digests;
+        try {
+            digests = ModelDigest.of(models);
+        } catch (IllegalArgumentException e) {
+            throw new SnapshotException(e.getMessage());
         }
         List<Object> values = new ArrayList<>();
         EngineState state = engine.exportState(values);
-        List<String> labels = new ArrayList<>(values.size());
-        for (EngineState.NodeState n : state.nodes()) {
-            String where = n.serial() == 0 ? "the agenda" : engine.node(n.serial()).path();
-            labels.add("$this of " + where);
-            if (n.view() >= 0) labels.add("the condition view of " + where);
-        }
+        List<String> labels = engine.valueLabels(state);
         try {
             return new SessionSnapshot(SessionSnapshot.FORMAT, SessionSnapshot.VERSION, digests, scenario, state,
                     runtime.saveWorld(labels, values), repairer.progress(), eventsRemaining, turnsTaken, stepsTaken,
@@ -51,25 +44,8 @@ final class SessionRestore {
 
     /** Refuses models that are not those of the snapshot: the same number, each with the same digest. */
     static void checkModels(LoadResult models, SessionSnapshot snapshot) {
-        List<TaskModel> loaded = models.models();
-        List<SessionSnapshot.ModelDigest> then = snapshot.models();
-        if (loaded.size() != then.size()) {
-            throw new SnapshotException("the snapshot belongs to " + then.size() + " model file(s) ("
-                    + String.join(", ", then.stream().map(SessionSnapshot.ModelDigest::file).toList()) + "); "
-                    + loaded.size() + " were loaded");
-        }
-        for (int i = 0; i < then.size(); i++) {
-            String now = models.digests().get(loaded.get(i).file());
-            if (now == null || !now.equals(then.get(i).sha256())) {
-                throw new SnapshotException(loaded.get(i).file() + ": the model is not the one the snapshot belongs to ("
-                        + then.get(i).file() + ", SHA-256 " + abbreviated(then.get(i).sha256()) + "; now "
-                        + (now == null ? "unknown" : abbreviated(now)) + "): a session resumes only on the models it ran");
-            }
-        }
-    }
-
-    private static String abbreviated(String sha) {
-        return sha == null ? "none" : sha.length() > 12 ? sha.substring(0, 12) + "..." : sha;
+        String mismatch = ModelDigest.mismatch(models, snapshot.models());
+        if (mismatch != null) throw new SnapshotException(mismatch);
     }
 
     /** Puts the snapshot into a session made without starting its goal (the init scripts ran). */

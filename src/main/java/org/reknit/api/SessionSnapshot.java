@@ -1,20 +1,13 @@
 package org.reknit.api;
 
-import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
 
-import com.fasterxml.jackson.core.JsonLocation;
-import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
 
 import org.reknit.engine.EngineState;
+import org.reknit.engine.SnapshotFile;
+import org.reknit.model.load.ModelDigest;
 import org.reknit.repair.Repairer;
 import org.reknit.scenario.Scenario;
 
@@ -49,10 +42,6 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
     /** The version this Reknit writes and reads; raised when a field is removed or changes meaning. */
     public static final int VERSION = 1;
 
-    private static final ObjectMapper JSON = new ObjectMapper()
-            .enable(SerializationFeature.INDENT_OUTPUT)
-            .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES);
-
     /**
      * Copies the lists, so that a snapshot does not change after it is made.
      *
@@ -78,21 +67,9 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
         breakdowns = List.copyOf(breakdowns);
     }
 
-    /**
-     * One model file of the session.
-     *
-     * @param file   its name when the snapshot was taken
-     * @param sha256 the SHA-256 (hex) of its text and companion properties ({@link org.reknit.model.load.LoadResult#digests()})
-     */
-    public record ModelDigest(String file, String sha256) { }
-
     /** {@return the snapshot as JSON text} */
     public String toJson() {
-        try {
-            return JSON.writeValueAsString(this);
-        } catch (JsonProcessingException e) {
-            throw new IllegalStateException("a snapshot could not be written as JSON", e);
-        }
+        return SnapshotFile.toJson(this);
     }
 
     /**
@@ -102,22 +79,10 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      * @throws SnapshotException when it cannot be written
      */
     public void write(Path file) {
-        Path parent = file.toAbsolutePath().getParent();
-        Path temporary = null;
         try {
-            temporary = Files.createTempFile(parent, ".reknit-snapshot", ".tmp");
-            Files.writeString(temporary, toJson(), StandardCharsets.UTF_8);
-            Files.move(temporary, file, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
-        } catch (IOException e) {
-            throw new SnapshotException(file + ": the snapshot could not be written: " + e.getMessage());
-        } finally {
-            if (temporary != null) {
-                try {
-                    Files.deleteIfExists(temporary);
-                } catch (IOException ignored) {
-                    // moved already, or the directory went away: nothing is left to clean
-                }
-            }
+            SnapshotFile.write(file, toJson());
+        } catch (SnapshotFile.Refused e) {
+            throw new SnapshotException(e.getMessage());
         }
     }
 
@@ -129,15 +94,11 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      * @throws SnapshotException naming the file (and line) when it is missing or not a snapshot of this version
      */
     public static SessionSnapshot read(Path file) {
-        String text;
         try {
-            text = Files.readString(file, StandardCharsets.UTF_8);
-        } catch (NoSuchFileException e) {
-            throw new SnapshotException(file + ": no such file");
-        } catch (IOException | java.io.UncheckedIOException e) {
-            throw new SnapshotException(file + ": cannot read the snapshot: " + e.getMessage());
+            return parse(file.toString(), SnapshotFile.read(file));
+        } catch (SnapshotFile.Refused e) {
+            throw new SnapshotException(e.getMessage());
         }
-        return parse(file.toString(), text);
     }
 
     /**
@@ -149,39 +110,15 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      * @throws SnapshotException naming the file (and line) when the text is not a snapshot of this version
      */
     public static SessionSnapshot parse(String name, String json) {
-        JsonNode tree;
+        SessionSnapshot s;
         try {
-            tree = JSON.readTree(json);
-        } catch (JsonProcessingException e) {
-            throw new SnapshotException(name + where(e.getLocation()) + ": not JSON: " + e.getOriginalMessage());
+            s = SnapshotFile.parse(name, json, FORMAT, VERSION, SessionSnapshot.class);
+        } catch (SnapshotFile.Refused e) {
+            throw new SnapshotException(e.getMessage());
         }
-        if (tree == null || !tree.isObject() || !FORMAT.equals(tree.path("format").asText(null))) {
-            throw new SnapshotException(name + ": not a Reknit session snapshot (no \"format\": \"" + FORMAT + "\")");
+        if (s.engine() == null || s.world() == null || s.scenario() == null || s.repair() == null) {
+            throw new SnapshotException(name + ": the snapshot is incomplete (engine, world, scenario and repair are needed)");
         }
-        if (tree.path("version").asInt(-1) != VERSION) {
-            throw new SnapshotException(name + ": a snapshot of format version " + tree.path("version")
-                    + "; this Reknit reads version " + VERSION);
-        }
-        try {
-            SessionSnapshot s = JSON.treeToValue(tree, SessionSnapshot.class);
-            if (s.engine() == null || s.world() == null || s.scenario() == null || s.repair() == null) {
-                throw new SnapshotException(name + ": the snapshot is incomplete (engine, world, scenario and repair are needed)");
-            }
-            return s;
-        } catch (JsonProcessingException e) {
-            throw new SnapshotException(name + ": not a valid snapshot: " + firstLine(e.getOriginalMessage()));
-        } catch (IllegalArgumentException | NullPointerException e) {
-            throw new SnapshotException(name + ": not a valid snapshot: " + e.getMessage());
-        }
-    }
-
-    private static String where(JsonLocation at) {
-        return at == null || at.getLineNr() < 1 ? "" : ":" + at.getLineNr() + ":" + at.getColumnNr();
-    }
-
-    private static String firstLine(String message) {
-        if (message == null) return "a field has the wrong type";
-        int nl = message.indexOf('\n');
-        return nl < 0 ? message : message.substring(0, nl);
+        return s;
     }
 }

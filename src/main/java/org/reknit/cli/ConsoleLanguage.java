@@ -11,12 +11,14 @@ import org.reknit.interaction.Interaction;
 import org.reknit.interaction.InteractionException;
 import org.reknit.interaction.Reply;
 import org.reknit.interaction.InteractionOptions;
+import org.reknit.interaction.InteractionSnapshot;
 import org.reknit.interaction.InteractionEvents;
 import org.reknit.interaction.Turn;
 import org.reknit.model.Diagnostic;
 import org.reknit.model.TaskClass;
 import org.reknit.model.TaskModel;
 import org.reknit.model.load.LoadResult;
+import org.reknit.model.load.ModelDigest;
 import org.reknit.model.load.ModelLoader;
 import org.reknit.script.ScriptFailure;
 import org.reknit.view.TreePictures;
@@ -81,6 +83,8 @@ final class ConsoleLanguage {
                     verbose = args.isEmpty() || Boolean.parseBoolean(args);
                     interaction.setVerbose(verbose);
                 }
+                case "save" -> save(args);
+                case "resume" -> resume(args);
                 case "help" -> help();
                 default -> say("Invalid command. Type 'help' for commands.");
             }
@@ -154,7 +158,10 @@ final class ConsoleLanguage {
      * scripts print (CETask says "Ok." before the accepted task's script runs).
      */
     private Interaction open(LoadResult models) {
-        Interaction i = Interaction.open(models, options);
+        return subscribed(Interaction.open(models, options));
+    }
+
+    private Interaction subscribed(Interaction i) {
         i.subscribe(event -> {
             if (event instanceof InteractionEvents.ReplyGiven r) {
                 out.println(r.reply() instanceof Reply.Warning ? "WARNING: " + r.text() : INDENT + r.text());
@@ -206,6 +213,48 @@ final class ConsoleLanguage {
         }
     }
 
+    /** {@code save FILE}: the dialogue as a snapshot, to go on with later ({@code resume FILE}), here or elsewhere. */
+    private void save(String args) {
+        if (args.isEmpty()) {
+            out.println("WARNING: save <file>: name the file to write");
+            return;
+        }
+        snapshot().write(base.resolve(args));
+        say("# Saved the dialogue in " + args);
+    }
+
+    /** {@code resume FILE}: the saved dialogue replaces this one; its models are loaded from the files it names. */
+    private void resume(String args) {
+        if (args.isEmpty()) {
+            out.println("WARNING: resume <file>: name the file to read");
+            return;
+        }
+        restore(InteractionSnapshot.read(base.resolve(args)));
+        say("# Resumed the dialogue of " + args);
+    }
+
+    /** The dialogue's snapshot (the console keeps nothing else: its model files are named in it). */
+    InteractionSnapshot snapshot() {
+        return interaction.snapshot();
+    }
+
+    /** Goes on from a snapshot: the models it names are loaded again, and this console's dialogue is replaced. */
+    void restore(InteractionSnapshot snapshot) {
+        List<Path> files = new ArrayList<>();
+        for (ModelDigest m : snapshot.models()) files.add(base.resolve(m.file()));
+        LoadResult result = new ModelLoader().load(files);
+        if (!result.ok()) {
+            for (Diagnostic d : result.errors()) out.println("WARNING: " + d);
+            return;
+        }
+        Interaction restored = subscribed(Interaction.restore(result, snapshot, options));
+        interaction.close();
+        interaction = restored;
+        loaded.clear();
+        loaded.addAll(files);
+        verbose = restored.verbose();
+    }
+
     /** Loads the models named on the command line, as {@code load} would. */
     void loadAll(List<Path> files) {
         for (Path f : files) load(f.toString());
@@ -228,6 +277,8 @@ final class ConsoleLanguage {
         out.println(INDENT + "eval <javascript>   - evaluate JavaScript in the global scope");
         out.println(INDENT + "clear               - forget all tasks (the models stay loaded)");
         out.println(INDENT + "verbose [<boolean>] - verbose output on/off (default on)");
+        out.println(INDENT + "save <file>         - keep the dialogue in a file (a snapshot)");
+        out.println(INDENT + "resume <file>       - go on with a dialogue saved in a file");
         out.println(INDENT + "quit                - quit");
         out.println(INDENT + "help                - show this message");
     }

@@ -1079,6 +1079,23 @@ public final class Engine {
                 unexplained.stream().map(u -> new EngineState.Unexplained(u.task(), u.reason())).toList(), nodes);
     }
 
+    /**
+     * How a refusal names each value {@link #exportState} appended, in its order: {@code $this of Transport/navigate},
+     * {@code the condition view of ...}.
+     *
+     * @param state what {@link #exportState} returned
+     * @return one label per value
+     */
+    public List<String> valueLabels(EngineState state) {
+        List<String> labels = new ArrayList<>();
+        for (EngineState.NodeState n : state.nodes()) {
+            String where = n.serial() == 0 ? "the agenda" : node(n.serial()).path();
+            labels.add("$this of " + where);
+            if (n.view() >= 0) labels.add("the condition view of " + where);
+        }
+        return labels;
+    }
+
     /** The id of the recipe whose step {@code n} is, or null (the goal, a repair step, a script's step). */
     private String stepRecipe(Node n) {
         if (n.step() == null || n.parent() == null) return null;

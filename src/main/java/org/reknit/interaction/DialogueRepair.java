@@ -54,14 +54,39 @@ final class DialogueRepair {
     static DialogueRepair forModels(PlanTree tree, Phrasing phrasing, RepairOptions options, DialogueRepair earlier) {
         boolean world = tree.engine().models().models().stream().anyMatch(m -> m.world() != null);
         if (!world || !options.enabled()) return null;
-        List<RepairAttempt> before = earlier == null ? List.of() : earlier.attempts();
-        DialogueRepair r = new DialogueRepair(tree, phrasing, new Repairer(tree.engine(), new PrologStripsPlanner(), options, before));
-        if (earlier != null) r.givenUp.putAll(earlier.givenUp);
+        DialogueRepair r = new DialogueRepair(tree, phrasing, new Repairer(tree.engine(), new PrologStripsPlanner(), options));
+        if (earlier != null) {
+            // The count goes on (maxRepairs bounds the whole dialogue), also when the earlier one was restored.
+            r.repairer.resumeFrom(earlier.repairer.progress());
+            r.givenUp.putAll(earlier.givenUp);
+        }
         return r;
     }
 
-    /** {@return every attempt so far, in order, as the repair layer recorded it} */
-    List<RepairAttempt> attempts() { return repairer.attempts(); }
+    /** What a snapshot keeps: the counts, the failed occurrences still to repair, what was given up. */
+    InteractionSnapshot.RepairState state() {
+        List<InteractionSnapshot.Failure> pending = new ArrayList<>();
+        for (Breakdown b : failures) pending.add(new InteractionSnapshot.Failure(b.kind(), b.node().serial(), b.detail()));
+        List<InteractionSnapshot.GivenUp> gaveUp = new ArrayList<>();
+        for (Map.Entry<Node, Map<BreakdownKind, RepairAttempt.Why>> e : givenUp.entrySet()) {
+            for (Map.Entry<BreakdownKind, RepairAttempt.Why> k : e.getValue().entrySet()) {
+                gaveUp.add(new InteractionSnapshot.GivenUp(e.getKey().serial(), k.getKey(), k.getValue()));
+            }
+        }
+        gaveUp.sort(java.util.Comparator.comparingInt(InteractionSnapshot.GivenUp::node));
+        return new InteractionSnapshot.RepairState(repairer.progress(), pending, gaveUp);
+    }
+
+    /** Goes on from a snapshot's repair bookkeeping (the engine holds the snapshot's tree). */
+    void restore(InteractionSnapshot.RepairState state) {
+        repairer.resumeFrom(state.progress());
+        for (InteractionSnapshot.Failure f : state.failures()) {
+            failures.add(new Breakdown(f.kind(), tree.engine().node(f.node()), f.detail()));
+        }
+        for (InteractionSnapshot.GivenUp g : state.givenUp()) {
+            givenUp.computeIfAbsent(tree.engine().node(g.node()), k -> new EnumMap<>(BreakdownKind.class)).put(g.kind(), g.why());
+        }
+    }
 
     /**
      * An occurrence failed: a postcondition breakdown at {@code n}, repaired at the next opportunity.

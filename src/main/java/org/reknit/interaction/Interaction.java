@@ -14,6 +14,7 @@ import org.reknit.model.Recipe;
 import org.reknit.model.Script;
 import org.reknit.model.TaskClass;
 import org.reknit.model.load.LoadResult;
+import org.reknit.model.load.ModelDigest;
 import org.reknit.script.GraalScriptRuntime;
 import org.reknit.script.ScriptFailure;
 import org.reknit.script.ScriptPolicy;
@@ -38,6 +39,10 @@ import org.reknit.trace.EventStream;
  */
 public final class Interaction implements AutoCloseable {
     private ModelSet models;
+    /** The models as loaded, for their digests in a snapshot. */
+    private LoadResult loaded;
+    /** Turns taken, every command counted (a snapshot keeps it). */
+    private long turnsTaken;
     private final GraalScriptRuntime runtime;
     private final EventStream events = new EventStream();
     private final Engine engine;
@@ -54,8 +59,9 @@ public final class Interaction implements AutoCloseable {
     private Node rejected;
     private boolean authorized;
 
-    private Interaction(LoadResult loaded, InteractionOptions options) {
+    private Interaction(LoadResult loaded, InteractionOptions options, InteractionSnapshot from) {
         this.models = loaded.modelSet();
+        this.loaded = loaded;
         this.options = options;
         OutputStream scriptOut = options.scriptOutput() == null ? System.out : options.scriptOutput();
         this.runtime = new GraalScriptRuntime(new ScriptPolicy(options.trustScripts(),
@@ -63,13 +69,34 @@ public final class Interaction implements AutoCloseable {
         try {
             this.engine = new Engine(models, runtime, events, EngineOptions.defaults());
             for (Script s : engine.initScripts()) runtime.runGlobal(s.text(), s.location() + ": init script");
+            runtime.rememberInitWorld();
             this.tree = new PlanTree(engine);
             this.phrasing = new Phrasing(tree);
             this.status = new StatusTree(tree, phrasing);
             this.repair = DialogueRepair.forModels(tree, phrasing, options.repair());
+            if (from != null) restoreFrom(from);
         } catch (RuntimeException e) {
             runtime.close();
             throw e;
+        }
+    }
+
+    /** Puts a snapshot's state into this interaction, just opened on its models (the init scripts ran). */
+    private void restoreFrom(InteractionSnapshot from) {
+        try {
+            List<Object> values = runtime.loadWorld(from.world());
+            engine.importState(from.engine(), values);
+            tree.restore(engine.node(from.focus()), from.failedRecipes());
+            proposed = engine.node(from.proposed());
+            accepted = engine.node(from.accepted());
+            rejected = engine.node(from.rejected());
+            authorized = from.authorized();
+            phrasing.setVerbose(from.verbose());
+            turnsTaken = from.turnsTaken();
+            if (repair != null && from.repair() != null) repair.restore(from.repair());
+        } catch (org.reknit.script.WorldNotKept | IllegalArgumentException | IllegalStateException | IndexOutOfBoundsException
+                 | NullPointerException e) {
+            throw new InteractionException("the snapshot could not be restored: " + e.getMessage());
         }
     }
 
@@ -84,12 +111,70 @@ public final class Interaction implements AutoCloseable {
     public static Interaction open(LoadResult loaded, InteractionOptions options) {
         if (!loaded.ok()) throw new InteractionException("the models have errors: " + loaded.errors().get(0));
         try {
-            return new Interaction(loaded, options);
+            return new Interaction(loaded, options, null);
         } catch (ScriptFailure f) {
             String hint = options.trustScripts() ? "" : " (scripts that need Java run only with --trust-scripts)";
             throw new InteractionException("an init script failed: " + f.getMessage() + hint);
         }
     }
+
+    /**
+     * Goes on from a snapshot in a fresh interaction, in this JVM or another (docs/SESSIONS.md, "Dialogues"):
+     * the init scripts of every model run again (they make the world's constructors and functions), then the
+     * tree, the world and the Guide's state are the snapshot's. No grounding script runs again; the next turn
+     * is answered as the snapshot's interaction would have answered it.
+     *
+     * @param loaded   the models the snapshot names (those loaded during the dialogue included), in its order
+     * @param snapshot what {@link #snapshot()} gave
+     * @param options  how scripts run and repair (trust comes from the person running, as ever)
+     * @return the interaction at the snapshot's point
+     * @throws InteractionException when the models are not those of the snapshot (each file's digest), an init
+     *                              script fails, or the snapshot names what the models no longer make
+     */
+    public static Interaction restore(LoadResult loaded, InteractionSnapshot snapshot, InteractionOptions options) {
+        if (!loaded.ok()) throw new InteractionException("the models have errors: " + loaded.errors().get(0));
+        String mismatch = ModelDigest.mismatch(loaded, snapshot.models());
+        if (mismatch != null) throw new InteractionException(mismatch);
+        try {
+            return new Interaction(loaded, options, snapshot);
+        } catch (ScriptFailure f) {
+            throw new InteractionException("the snapshot could not be restored: " + f.describe());
+        }
+    }
+
+    /**
+     * The whole state between two turns (docs/SESSIONS.md, "Dialogues"): the tree, the world, the focus, what
+     * was proposed, accepted or rejected, authorized mode, verbose phrasing, the turns taken and the repair
+     * bookkeeping.
+     *
+     * @return the snapshot; write it with {@link InteractionSnapshot#write}
+     * @throws InteractionException naming the path to a value a snapshot cannot keep (a function made after the
+     *                              init scripts, a getter, a Java object under trust, ...), or a model not read from a file
+     */
+    public InteractionSnapshot snapshot() {
+        List<org.reknit.model.load.ModelDigest> digests;
+        try {
+            digests = ModelDigest.of(loaded);
+        } catch (IllegalArgumentException e) {
+            throw new InteractionException(e.getMessage());
+        }
+        List<Object> values = new ArrayList<>();
+        org.reknit.engine.EngineState state = engine.exportState(values);
+        try {
+            return new InteractionSnapshot(InteractionSnapshot.FORMAT, InteractionSnapshot.VERSION, digests, state,
+                    runtime.saveWorld(engine.valueLabels(state), values), serial(tree.focus()), serial(proposed),
+                    serial(accepted), serial(rejected), authorized, phrasing.verbose(), turnsTaken, tree.failedRecipes(),
+                    repair == null ? null : repair.state());
+        } catch (org.reknit.script.WorldNotKept e) {
+            throw new InteractionException("the dialogue cannot be snapshot: " + e.getMessage()
+                    + " (a snapshot keeps data, the init scripts' objects and functions, and built-ins; docs/SESSIONS.md)");
+        }
+    }
+
+    private static int serial(Node n) { return n == null ? -1 : n.serial(); }
+
+    /** {@return the turns taken so far (every command, through restores)} */
+    public long turnsTaken() { return turnsTaken; }
 
     /**
      * Loads more models into the running interaction, as CETask's {@code load} does: the tree, the focus
@@ -115,7 +200,7 @@ public final class Interaction implements AutoCloseable {
         joined.addAll(all.subList(now.size(), all.size()));
         ModelSet previous = models;
         ModelSet larger = new ModelSet(joined);
-        events.emit(new InteractionEvents.TurnTaken(InteractionEvents.Command.LOAD, null));
+        taken(new InteractionEvents.TurnTaken(InteractionEvents.Command.LOAD, null));
         List<Script> init = engine.addModels(larger);
         try {
             for (Script s : init) runtime.runGlobal(s.text(), s.location() + ": init script");
@@ -124,6 +209,8 @@ public final class Interaction implements AutoCloseable {
             throw new InteractionException("an init script failed: " + f.getMessage());
         }
         models = larger;
+        this.loaded = loaded;
+        runtime.rememberInitWorld();
         tree.modelsAdded();
         repair = DialogueRepair.forModels(tree, phrasing, options.repair(), repair);
         return ended(InteractionEvents.Command.LOAD, new Turn(Turn.Kind.CHANGED, null, List.of()));
@@ -232,7 +319,7 @@ public final class Interaction implements AutoCloseable {
      * @return its value, a JavaScript value
      */
     public Object eval(String js) {
-        events.emit(new InteractionEvents.TurnTaken(InteractionEvents.Command.EVAL, null));
+        taken(new InteractionEvents.TurnTaken(InteractionEvents.Command.EVAL, null));
         Object value;
         try {
             value = runtime.evalGlobal(js, "eval");
@@ -463,7 +550,7 @@ public final class Interaction implements AutoCloseable {
      * @return the turn ({@code CHANGED})
      */
     public Turn clear() {
-        events.emit(new InteractionEvents.TurnTaken(InteractionEvents.Command.CLEAR, null));
+        taken(new InteractionEvents.TurnTaken(InteractionEvents.Command.CLEAR, null));
         tree.clear();
         proposed = accepted = rejected = null;
         return ended(InteractionEvents.Command.CLEAR, new Turn(Turn.Kind.CHANGED, null, List.of()));
@@ -541,13 +628,18 @@ public final class Interaction implements AutoCloseable {
     /** After every turn that may change the state: expand, let the system act, expand again. */
     private Turn turn(InteractionEvents.Command command, String task, java.util.function.Supplier<Turn> body) {
         replies = new ArrayList<>();
-        events.emit(new InteractionEvents.TurnTaken(command, task));
+        taken(new InteractionEvents.TurnTaken(command, task));
         repairBreakdown(); // the world may have changed since the last turn (eval, another program)
         Turn t = body.get();
         tree.decomposeAll();
         systemTurn();
         tree.decomposeAll();
         return ended(command, new Turn(t.kind(), t.task(), replies));
+    }
+
+    private void taken(InteractionEvents.TurnTaken turn) {
+        turnsTaken++;
+        events.emit(turn);
     }
 
     /** A listener sees each turn's result as it ends. */
@@ -558,7 +650,7 @@ public final class Interaction implements AutoCloseable {
 
     private Turn ignored(InteractionEvents.Command command, String warning) {
         replies = new ArrayList<>();
-        events.emit(new InteractionEvents.TurnTaken(command, null));
+        taken(new InteractionEvents.TurnTaken(command, null));
         say(new Reply.Warning(warning));
         return ended(command, new Turn(Turn.Kind.IGNORED, null, replies));
     }

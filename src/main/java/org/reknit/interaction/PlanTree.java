@@ -43,6 +43,34 @@ final class PlanTree {
 
     Engine engine() { return engine; }
 
+    /** The recipes that failed for a plan, by serial, for a snapshot. */
+    List<InteractionSnapshot.FailedRecipes> failedRecipes() {
+        List<InteractionSnapshot.FailedRecipes> out = new ArrayList<>();
+        for (Map.Entry<Node, Set<Recipe>> e : failedRecipes.entrySet()) {
+            List<String> ids = new ArrayList<>();
+            for (Recipe r : recipes(e.getKey().task())) if (e.getValue().contains(r)) ids.add(r.id());
+            out.add(new InteractionSnapshot.FailedRecipes(e.getKey().serial(), ids));
+        }
+        out.sort(java.util.Comparator.comparingInt(InteractionSnapshot.FailedRecipes::node));
+        return out;
+    }
+
+    /** Goes on from a snapshot: the engine holds its tree already. */
+    void restore(Node focus, List<InteractionSnapshot.FailedRecipes> failed) {
+        this.focus = focus;
+        for (InteractionSnapshot.FailedRecipes f : failed) {
+            Node n = engine.node(f.node());
+            Set<Recipe> set = failedRecipes.computeIfAbsent(n, k -> new HashSet<>());
+            for (String id : f.recipes()) {
+                Recipe found = null;
+                for (Recipe r : recipes(n.task())) if (id.equals(r.id())) found = r;
+                if (found == null) throw new IllegalArgumentException("the models have no recipe " + id + " for " + n.taskId());
+                set.add(found);
+            }
+        }
+        tick();
+    }
+
     ModelProperties properties() { return properties; }
 
     /** The engine took more models: their properties count from now on. */
