@@ -64,6 +64,8 @@ public final class Session implements AutoCloseable {
     private long stepsTaken;
     /** The scenario as this session runs it (repair settings the options override included), for a snapshot. */
     private final Scenario asRun;
+    /** The run's budget, for a snapshot (a resumed run from the command line takes it up). */
+    private final RunBudget budget;
     private Node goal;
 
     private Session(LoadResult models, Scenario scenario, RunOptions options, Planner planner, SessionSnapshot from) {
@@ -71,6 +73,7 @@ public final class Session implements AutoCloseable {
         this.models = models;
         this.scenario = scenario;
         this.asRun = options.repairOverride() == null ? scenario : scenario.withRepair(options.repairOverride());
+        this.budget = options.budget();
         this.runtime = new GraalScriptRuntime(new ScriptPolicy(trusted(scenario, options), options.scriptTimeout(),
                 options.budget()));
         this.report = new ReportBuilder(events);
@@ -180,7 +183,7 @@ public final class Session implements AutoCloseable {
         boolean entered = runtime.confinement().enter();
         try {
             return SessionRestore.snapshot(models, asRun, engine, runtime, repairer, hooks.remaining(), turns.taken(),
-                    stepsTaken, report, allBreakdowns());
+                    stepsTaken, report, allBreakdowns(), budget);
         } finally {
             runtime.confinement().leave(entered);
         }
@@ -339,6 +342,8 @@ public final class Session implements AutoCloseable {
             end = new RunLoop.End(RunOutcome.FAILED, "stopped by a script error: " + f.describe());
         } catch (ScriptRuntimeClosed c) {
             throw new SessionClosedException();
+        } finally {
+            runtime.stopRunClock();
         }
         long runMicros = (System.nanoTime() - start) / 1000;
         String modelName = models.models().isEmpty() ? null : models.models().get(models.models().size() - 1).file();

@@ -22,7 +22,8 @@ final class SessionRestore {
 
     static SessionSnapshot snapshot(LoadResult models, Scenario scenario, Engine engine, GraalScriptRuntime runtime,
                                     Repairer repairer, List<Integer> eventsRemaining, int turnsTaken, long stepsTaken,
-                                    ReportBuilder report, List<RunReport.BreakdownReport> breakdowns) {
+                                    ReportBuilder report, List<RunReport.BreakdownReport> breakdowns,
+                                    org.reknit.script.RunBudget budget) {
         List<ModelDigest> digests;
         try {
             digests = ModelDigest.of(models);
@@ -35,7 +36,7 @@ final class SessionRestore {
         try {
             return new SessionSnapshot(SessionSnapshot.FORMAT, SessionSnapshot.VERSION, digests, scenario, state,
                     runtime.saveWorld(labels, values), repairer.progress(), eventsRemaining, turnsTaken, stepsTaken,
-                    report.executed, report.scriptErrors, breakdowns);
+                    report.executed, report.scriptErrors, breakdowns, SessionSnapshot.Budget.of(budget, runtime.budgetUsed()));
         } catch (WorldNotKept e) {
             throw new SnapshotException("the session cannot be snapshot: " + e.getMessage()
                     + " (a snapshot keeps data, the init scripts' objects and functions, and built-ins; docs/SESSIONS.md)");
@@ -58,6 +59,7 @@ final class SessionRestore {
             repairer.resumeFrom(from.repair());
             hooks.resumeFrom(from.eventsRemaining());
             turns.skip(from.turnsTaken());
+            runtime.resumeBudget(from.budget().used());
         } catch (WorldNotKept | IllegalArgumentException | IndexOutOfBoundsException e) {
             throw new SnapshotException("the snapshot could not be restored: " + e.getMessage());
         }

@@ -10,6 +10,7 @@ import org.reknit.engine.SnapshotFile;
 import org.reknit.model.load.ModelDigest;
 import org.reknit.repair.Repairer;
 import org.reknit.scenario.Scenario;
+import org.reknit.script.RunBudget;
 
 /**
  * The whole state of a {@link Session} between two steps, as JSON (docs/SESSIONS.md, "Snapshot and restore"):
@@ -32,11 +33,14 @@ import org.reknit.scenario.Scenario;
  * @param executed        the report's primitives so far
  * @param scriptErrors    the report's script errors so far
  * @param breakdowns      the report's breakdowns so far
+ * @param budget          the run's budget and what it spent of it (wall time in its calls, script time); null in a
+ *                        snapshot written before budgets were kept, read as the defaults with nothing spent
  */
 public record SessionSnapshot(String format, int version, List<ModelDigest> models, Scenario scenario,
                               EngineState engine, JsonNode world, Repairer.Progress repair,
                               List<Integer> eventsRemaining, int turnsTaken, long stepsTaken, List<String> executed,
-                              List<String> scriptErrors, List<RunReport.BreakdownReport> breakdowns) {
+                              List<String> scriptErrors, List<RunReport.BreakdownReport> breakdowns,
+                              Budget budget) {
     /** The value of {@code format}. */
     public static final String FORMAT = "reknit-session-snapshot";
     /** The version this Reknit writes and reads; raised when a field is removed or changes meaning. */
@@ -58,13 +62,47 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      * @param executed        the report's primitives so far
      * @param scriptErrors    the report's script errors so far
      * @param breakdowns      the report's breakdowns so far
+     * @param budget          the run's budget and what it spent, null for the defaults and nothing spent
      */
     public SessionSnapshot {
+        budget = budget == null ? Budget.of(RunBudget.defaults(), RunBudget.Used.NONE) : budget;
         models = List.copyOf(models);
         eventsRemaining = List.copyOf(eventsRemaining);
         executed = List.copyOf(executed);
         scriptErrors = List.copyOf(scriptErrors);
         breakdowns = List.copyOf(breakdowns);
+    }
+
+    /**
+     * The run's budget as the session ran it (its limits, 0 for off) and what it had spent, in milliseconds: a
+     * restored run goes on with the rest (docs/SESSIONS.md, "Budgets across a restore").
+     *
+     * @param wallLimitMillis   the wall-time budget
+     * @param scriptLimitMillis the script-time budget
+     * @param wallUsedMillis    wall time spent inside the run's calls
+     * @param scriptUsedMillis  time scripts ran
+     */
+    public record Budget(long wallLimitMillis, long scriptLimitMillis, long wallUsedMillis, long scriptUsedMillis) {
+        /**
+         * A budget and what was spent of it.
+         *
+         * @param limits the run's budget
+         * @param used   what it spent
+         * @return the two together
+         */
+        public static Budget of(RunBudget limits, RunBudget.Used used) {
+            return new Budget(limits.wall().toMillis(), limits.scripts().toMillis(), used.wallMillis(), used.scriptMillis());
+        }
+
+        /** {@return the limits, as the options of a resumed run take them} */
+        public RunBudget limits() {
+            return new RunBudget(java.time.Duration.ofMillis(wallLimitMillis), java.time.Duration.ofMillis(scriptLimitMillis));
+        }
+
+        /** {@return what was spent} */
+        public RunBudget.Used used() {
+            return new RunBudget.Used(wallUsedMillis, scriptUsedMillis);
+        }
     }
 
     /** {@return the snapshot as JSON text} */

@@ -93,7 +93,8 @@ public final class ResumeCommand implements Callable<Integer> {
             DiagnosticPrinter.printText(loaded.diagnostics(), err);
             return ExitCodes.BAD_INPUT;
         }
-        RunOptions options = RunOptions.defaults().withTrust(trustScripts);
+        // The budget of the run that was saved, and what it spent of it, go on (docs/SESSIONS.md).
+        RunOptions options = RunOptions.defaults().withTrust(trustScripts).withBudget(snapshot.budget().limits());
         try (ScriptOutputRedirect scripts = ScriptOutputRedirect.to(scriptOutput);
              Session session = Session.restore(loaded, snapshot, options)) {
             if (!json) session.subscribe(new TextTrace(out, verbose, session::tree));

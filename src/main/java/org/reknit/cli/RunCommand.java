@@ -86,7 +86,7 @@ public final class RunCommand implements Callable<Integer> {
     Long scriptTimeout;
 
     @Option(names = "--max-run-ms", paramLabel = "MS",
-            description = "Wall-time budget of the whole run, from its first step (default 300000; 0: none).")
+            description = "Wall-time budget of the whole run's steps, through --save-at and resume (default 300000; 0: none).")
     Long maxRunMillis;
 
     @Option(names = "--max-script-total-ms", paramLabel = "MS",

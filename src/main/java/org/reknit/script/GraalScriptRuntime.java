@@ -160,6 +160,25 @@ public final class GraalScriptRuntime implements ScriptRuntime {
         executor.startRunClock();
     }
 
+    /** Stops the run's wall clock at the end of a {@code run}/{@code runSteps}: a pause spends none of the budget. */
+    public void stopRunClock() {
+        executor.stopRunClock();
+    }
+
+    /** {@return what the run spent of its budget (wall time in its calls, script time), for a snapshot} */
+    public RunBudget.Used budgetUsed() {
+        return executor.budgetUsed();
+    }
+
+    /**
+     * Goes on from a snapshot's budget: a restored run has the rest of it, not a fresh one.
+     *
+     * @param used what {@link #budgetUsed()} said in the run that was snapshot
+     */
+    public void resumeBudget(RunBudget.Used used) {
+        executor.resumeBudget(used);
+    }
+
     /** Which of the run's budgets is spent, or null. */
     public RunBudget.Kind budgetSpentKind() {
         return executor.budgetSpentKind();
@@ -175,6 +194,7 @@ public final class GraalScriptRuntime implements ScriptRuntime {
         ScriptNesting.tooDeep(program).ifPresent(message -> {
             throw new ScriptFailure(ScriptFailure.Reason.SYNTAX, origin, message);
         });
+        world.noted(program, origin);
         executor.timed(origin, ScriptCompiler.lineCount(program), executor.eval, null,
                 Source.newBuilder("js", program, origin).buildLiteral(), null);
     }

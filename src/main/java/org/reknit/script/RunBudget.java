@@ -25,6 +25,17 @@ public record RunBudget(Duration wall, Duration scripts) {
         return wall.toNanos() > 0 || scripts.toNanos() > 0;
     }
 
+    /**
+     * What a run spent of its budget so far, for a snapshot: a restored run goes on with the rest, not afresh.
+     *
+     * @param wallMillis   wall time inside the run's calls ({@code run}, {@code runSteps}), not the pauses between them
+     * @param scriptMillis time scripts ran (sampled)
+     */
+    public record Used(long wallMillis, long scriptMillis) {
+        /** Nothing spent. */
+        public static final Used NONE = new Used(0, 0);
+    }
+
     /** Which of the two was spent. */
     public enum Kind {
         WALL_TIME("wall time"), SCRIPT_TIME("script time");

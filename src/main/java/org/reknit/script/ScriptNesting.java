@@ -29,6 +29,25 @@ final class ScriptNesting {
                 "line " + line + ": nested too deeply to parse (brackets more than " + MAX_DEPTH + " deep)");
     }
 
+    /** After one of these words a '{' opens a block, not an object literal. */
+    private static final Set<String> BEFORE_BLOCK = Set.of("else", "do", "try", "finally");
+
+    /**
+     * The character ranges of a source's blocks and function bodies ({@code [open, close]} of their braces, in the
+     * order they close): a function that starts inside one closes over a scope other than the global one. Object
+     * literals' and class bodies' braces are not among them (a class's methods close over its scope, which holds
+     * only the class). A '{' opens a block or body after ')', '=>', else/do/try/finally, or where a statement starts.
+     *
+     * @param source a script
+     * @return the ranges, as pairs of character indexes
+     */
+    static java.util.List<int[]> scopes(String source) {
+        Scan scan = new Scan(source);
+        scan.scopes = new java.util.ArrayList<>();
+        scan.firstTooDeepLine(Integer.MAX_VALUE);
+        return scan.scopes;
+    }
+
     private static final class Scan {
         private final String s;
         private int i;
@@ -37,12 +56,26 @@ final class ScriptNesting {
         private final Deque<Boolean> open = new ArrayDeque<>();
         /** Whether a '/' here would start a regular expression. */
         private boolean expressionExpected = true;
+        /** Null unless {@link #scopes} asked: the ranges found, and per open bracket its start, or -1 if no scope. */
+        private java.util.List<int[]> scopes;
+        private final Deque<Integer> starts = new ArrayDeque<>();
+        /** The last significant token: a character, or a word. */
+        private String previous = ";";
 
         Scan(String source) {
             this.s = source;
         }
 
         Optional<Integer> firstTooDeepLine() {
+            return firstTooDeepLine(MAX_DEPTH);
+        }
+
+        private boolean opensScope() {
+            return previous.equals(")") || previous.equals("=>") || previous.equals(";") || previous.equals("{")
+                    || previous.equals("}") || BEFORE_BLOCK.contains(previous);
+        }
+
+        private Optional<Integer> firstTooDeepLine(int maxDepth) {
             while (i < s.length()) {
                 char c = s.charAt(i);
                 if (c == '\n') {
@@ -57,29 +90,41 @@ final class ScriptNesting {
                 } else if (c == '\'' || c == '"') {
                     skipQuoted(c);
                     expressionExpected = false;
+                    previous = "'";
                 } else if (c == '`') {
                     i++;
                     if (templateText()) return Optional.of(line);
                 } else if (c == '/' && expressionExpected) {
                     skipRegex();
                     expressionExpected = false;
+                    previous = "/";
                 } else if (c == '(' || c == '[' || c == '{') {
+                    if (scopes != null) starts.push(c == '{' && opensScope() ? i : -1);
                     open.push(false);
-                    if (open.size() > MAX_DEPTH) return Optional.of(line);
+                    if (open.size() > maxDepth) return Optional.of(line);
                     i++;
                     expressionExpected = true;
+                    previous = String.valueOf(c);
                 } else if (c == ')' || c == ']' || c == '}') {
+                    if (scopes != null && !starts.isEmpty()) {
+                        int start = starts.pop();
+                        if (start >= 0) scopes.add(new int[]{start, i});
+                    }
                     i++;
                     boolean template = !open.isEmpty() && open.pop();
                     if (template && templateText()) return Optional.of(line);
                     expressionExpected = false;
+                    previous = String.valueOf(c);
                 } else if (Character.isJavaIdentifierPart(c)) {
                     int start = i;
                     while (i < s.length() && Character.isJavaIdentifierPart(s.charAt(i))) i++;
-                    expressionExpected = BEFORE_EXPRESSION.contains(s.substring(start, i));
+                    previous = s.substring(start, i);
+                    expressionExpected = BEFORE_EXPRESSION.contains(previous);
                 } else {
                     i++;
                     expressionExpected = true;
+                    previous = c == '=' && i < s.length() && s.charAt(i) == '>' ? "=>" : String.valueOf(c);
+                    if (previous.equals("=>")) i++;
                 }
             }
             return Optional.empty();
@@ -141,6 +186,7 @@ final class ScriptNesting {
                 }
                 if (c == '$' && i < s.length() && s.charAt(i) == '{') {
                     i++;
+                    if (scopes != null) starts.push(-1);
                     open.push(true);
                     expressionExpected = true;
                     return open.size() > MAX_DEPTH;

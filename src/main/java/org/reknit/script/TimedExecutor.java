@@ -133,9 +133,34 @@ final class TimedExecutor {
         return new RunBudgetSpent(kind, watchdog.limitMillis(kind));
     }
 
-    /** Starts the wall clock of the run's budget ({@link ScriptPolicy#budget()}); a no-op without one. */
+    /** When the run's call began ({@link System#nanoTime()}), 0 between calls; only the session's thread uses these. */
+    private long runStartedAt;
+    /** Wall time spent in the run's earlier calls (and before a restore). */
+    private long wallUsedNanos;
+
+    /** Starts the wall clock of the run's budget ({@link ScriptPolicy#budget()}), going on from what it spent. */
     void startRunClock() {
-        if (watchdog != null) watchdog.startRunClock();
+        runStartedAt = System.nanoTime();
+        if (watchdog != null) watchdog.startRunClock(wallUsedNanos);
+    }
+
+    /** Stops the run's wall clock at the end of a call of the run: the pause after it is not counted. */
+    void stopRunClock() {
+        if (runStartedAt != 0) wallUsedNanos += System.nanoTime() - runStartedAt;
+        runStartedAt = 0;
+        if (watchdog != null) watchdog.stopRunClock();
+    }
+
+    /** What the run spent of its budget so far. */
+    RunBudget.Used budgetUsed() {
+        long wall = wallUsedNanos + (runStartedAt == 0 ? 0 : System.nanoTime() - runStartedAt);
+        return new RunBudget.Used(wall / 1_000_000L, scriptMillis());
+    }
+
+    /** Goes on from a snapshot's budget: its wall and script time count as spent. */
+    void resumeBudget(RunBudget.Used used) {
+        wallUsedNanos = used.wallMillis() * 1_000_000L;
+        if (watchdog != null) watchdog.carryScriptTime(used.scriptMillis() * 1_000_000L);
     }
 
     /** Which of the run's budgets is spent, or null. */

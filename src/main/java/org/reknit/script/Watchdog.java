@@ -36,6 +36,8 @@ final class Watchdog implements AutoCloseable, WatchdogThread.Watched {
     private volatile long deadline;
     private volatile RunBudget.Kind spent;
     private volatile long scriptNanos;
+    /** Script time spent before a restore, less what restoring spent: scriptNanos plus this is the run's total. */
+    private volatile long carriedScriptNanos;
     private long nextTicket = 1;
     /** The ticker's own state: only the watchdog thread reads and writes these. */
     private long seen = IDLE;
@@ -64,11 +66,22 @@ final class Watchdog implements AutoCloseable, WatchdogThread.Watched {
         return nanos > 0 ? nanos : Long.MAX_VALUE;
     }
 
-    /** Starts the run's wall clock (if the budget has one) now. */
-    void startRunClock() {
+    /** Starts the run's wall clock (if the budget has one) now, with {@code usedNanos} of it spent already. */
+    void startRunClock(long usedNanos) {
         if (wallLimitNanos > 0) {
-            deadline = System.nanoTime() + wallLimitNanos;
+            long at = System.nanoTime() + wallLimitNanos - usedNanos;
+            deadline = at == 0 ? 1 : at;
         }
+    }
+
+    /** Stops the run's wall clock: a pause between two runs spends none of it. */
+    void stopRunClock() {
+        deadline = 0;
+    }
+
+    /** Goes on from a snapshot: the run's scripts had run {@code totalNanos} (restoring counts in it, not on top). */
+    void carryScriptTime(long totalNanos) {
+        carriedScriptNanos = totalNanos - scriptNanos;
     }
 
     /** Which run budget is spent, or null. */
@@ -82,7 +95,7 @@ final class Watchdog implements AutoCloseable, WatchdogThread.Watched {
 
     /** The time scripts ran so far, as sampled by the ticks. */
     long scriptNanos() {
-        return scriptNanos;
+        return scriptNanos + carriedScriptNanos;
     }
 
     /** Starts the clock for one call; returns the ticket to give back to {@link #finish}. */
@@ -112,7 +125,7 @@ final class Watchdog implements AutoCloseable, WatchdogThread.Watched {
         }
         lastTick = now;
         if (spent == null) {
-            if (scriptLimitNanos > 0 && scriptNanos >= scriptLimitNanos) {
+            if (scriptLimitNanos > 0 && scriptNanos + carriedScriptNanos >= scriptLimitNanos) {
                 spent = RunBudget.Kind.SCRIPT_TIME;
             } else if (deadline != 0 && now - deadline >= 0) {
                 spent = RunBudget.Kind.WALL_TIME;

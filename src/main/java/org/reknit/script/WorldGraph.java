@@ -244,7 +244,7 @@ final class WorldGraph {
               }
 
               /** Rebuilds a written world; {@code known[i]} is the object of entry i the init scripts made again, or undefined. */
-              function read(text, known) {
+              function read(text, known, setLexical) {
                 var s = parse(text), objects = s.objects, targets = [], i;
                 function decoded(v) {
                   if (v === null || typeof v !== 'object') return v;
@@ -294,13 +294,26 @@ final class WorldGraph {
                 }
                 var now = modelGlobals();
                 for (i = 0; i < now.length; i++) if (kept[now[i]] !== true) delete g[now[i]];
+                var lexicals = s.lexicals || [];
+                for (i = 0; i < lexicals.length; i++) {
+                  if (!setLexical(lexicals[i][0], decoded(lexicals[i][1]))) {
+                    throw new Error('the top-level binding ' + lexicals[i][0] + ' of the snapshot is not one the init scripts make now, or is a const they give another value');
+                  }
+                }
                 var out = [];
                 for (i = 0; i < s.roots.length; i++) push(out, decoded(s.roots[i]));
                 return out;
               }
               return { builtinMember: builtinMember, inspect: inspect,
                        inspectGlobals: inspectGlobals, inspectRoot: inspectRoot, children: children,
-                       globalRoots: globalRoots, read: read, newArray: function () { return []; } };
+                       globalRoots: globalRoots, read: read, newArray: function () { return []; },
+                       globalKind: function (name) { var d = describe(g, name); return d === undefined ? 0 : own(d, 'value') ? 1 : 2; },
+                       globalData: function (name) { return describe(g, name).value; }, push: push,
+                       walkedPairs: function (pairs) {
+                         var out = [];
+                         for (var i = 0; i + 1 < pairs.length; i += 2) if (walked(pairs[i])) { push(out, pairs[i]); push(out, pairs[i + 1]); }
+                         return out;
+                       } };
             })
             """;
 
@@ -320,6 +333,11 @@ final class WorldGraph {
 
     private final TimedExecutor executor;
     private final Value graph;
+    /** The top-level let/const/class bindings, which are not on the global object: written beside the globals. */
+    private final LexicalGlobals lexicals = new LexicalGlobals();
+    /** The probe for the candidates there are now, and how many there were when it was compiled. */
+    private Value probe;
+    private int probed;
     /**
      * What the init scripts made, by identity (a polyglot {@link Value} of a JS object equals another of the same
      * object; the JS side never hands over a built-in or a wrapper object) and by path; empty until
@@ -339,6 +357,34 @@ final class WorldGraph {
         return executor.timed(origin, 1, TimedExecutor.EXECUTE, graph.getMember(function), arguments, null);
     }
 
+    /**
+     * Notes a program run in the global scope, whose top-level let/const/class bindings a snapshot keeps.
+     *
+     * @param program its text
+     * @param origin  how messages name it
+     */
+    void noted(String program, String origin) {
+        lexicals.noted(program, origin);
+    }
+
+    /** In the global scope: the source evaluated, a function there. */
+    private Value global(String origin, String source) {
+        return executor.timed(origin, ScriptCompiler.lineCount(source), executor.eval, null,
+                Source.newBuilder("js", source, "reknit-lexical-globals.js").internal(true).buildLiteral(), null);
+    }
+
+    /** [value, name, ...] of the top-level lexical bindings there are now; empty when no program declared one. */
+    private Value lexicalPairs(String origin) {
+        List<String> names = lexicals.candidates();
+        if (names.isEmpty()) return call(origin, "newArray");
+        if (probe == null || probed != names.size()) {
+            probe = global(origin, LexicalGlobals.probe(names));
+            probed = names.size();
+        }
+        return executor.timed(origin, 1, TimedExecutor.EXECUTE, probe,
+                new Object[]{graph.getMember("globalKind"), graph.getMember("globalData"), graph.getMember("push")}, null);
+    }
+
     /** Why the walk after the init scripts stopped early (a Proxy's trap threw, say), or null. */
     private String walkProblem;
 
@@ -355,6 +401,7 @@ final class WorldGraph {
         ArrayDeque<Value> queue = new ArrayDeque<>();
         try {
             visit(call(origin, "globalRoots"), queue);
+            visit(call(origin, "walkedPairs", lexicalPairs(origin)), queue);
             while (!queue.isEmpty()) {
                 Value o = queue.poll();
                 visit(call(origin, "children", o, knownPaths.get(o)), queue);
@@ -386,7 +433,41 @@ final class WorldGraph {
             return new Writer(labels, roots).written();
         } catch (ScriptFailure f) {
             throw new WorldNotKept("the world could not be read: " + f.getMessage());
+        } catch (WorldNotKept e) {
+            String under = lexicalAt(e.getMessage());
+            throw under == null ? e : new WorldNotKept(e.getMessage() + " (" + lexicals.describe(under) + ")");
         }
+    }
+
+    /** Per source the init scripts ran, its blocks' and function bodies' ranges ({@link ScriptNesting#scopes}). */
+    private final Map<org.graalvm.polyglot.Source, List<int[]>> scopes = new HashMap<>();
+
+    /**
+     * Why a function the init scripts made may keep state a snapshot cannot read, or null: it was made inside
+     * another function or a block, so it may close over variables there (GraalJS offers no way to read them).
+     */
+    private String closureOf(Value function) {
+        org.graalvm.polyglot.SourceSection at = function.getSourceLocation();
+        if (at == null || !at.isAvailable()) return null;
+        List<int[]> ranges = scopes.computeIfAbsent(at.getSource(), source -> ScriptNesting.scopes(source.getCharacters().toString()));
+        int start = at.getCharIndex();
+        for (int[] r : ranges) {
+            if (r[0] < start && start < r[1]) {
+                return " is a function made inside another function or a block (line " + at.getStartLine() + " of "
+                        + at.getSource().getName() + "): its closure may keep state that a snapshot cannot read"
+                        + " (keep such state in properties of the world or in top-level variables)";
+            }
+        }
+        return null;
+    }
+
+    /** The lexical binding a refusal's path starts at ("counter.next is ..."), or null. */
+    private String lexicalAt(String message) {
+        for (String name : lexicals.candidates()) {
+            if (message.length() > name.length() && message.startsWith(name)
+                    && " .[".indexOf(message.charAt(name.length())) >= 0) return name;
+        }
+        return null;
     }
 
     /** One write: the table of objects, filled in the order they are found. */
@@ -400,6 +481,14 @@ final class WorldGraph {
 
         Writer(List<String> labels, List<Object> roots) {
             out.set("globals", resolved(call(ORIGIN, "inspectGlobals")));
+            Value pairs = lexicalPairs(ORIGIN);
+            if (pairs.getArraySize() > 0) {
+                ArrayNode kept = out.putArray("lexicals");
+                for (long i = 0; i + 1 < pairs.getArraySize(); i += 2) {
+                    String name = pairs.getArrayElement(i + 1).asString();
+                    kept.addArray().add(name).add(resolved(call(ORIGIN, "inspectRoot", pairs.getArrayElement(i), name)));
+                }
+            }
             ArrayNode rootValues = out.putArray("roots");
             for (int i = 0; i < roots.size(); i++) rootValues.add(resolved(call(ORIGIN, "inspectRoot", roots.get(i), labels.get(i))));
             while (!queue.isEmpty()) {
@@ -446,6 +535,10 @@ final class WorldGraph {
         }
 
         private JsonNode reference(Value v, String path) {
+            if (v.canExecute() && knownPaths.containsKey(v) && !ids.containsKey(v)) {
+                String closure = closureOf(v);
+                if (closure != null) throw new WorldNotKept(path + closure);
+            }
             if (v.canExecute() && !knownPaths.containsKey(v) && !ids.containsKey(v)) {
                 Value member = call(ORIGIN, "builtinMember", v);
                 if (member.isNull()) throw new WorldNotKept(path + " is a function made after the init scripts ran");
@@ -485,7 +578,24 @@ final class WorldGraph {
             }
             known.setArrayElement(i, target);
         }
-        Value roots = executor.timed(origin, 1, TimedExecutor.CALL2, graph.getMember("read"), world.toString(), known);
+        List<String> names = new ArrayList<>();
+        for (JsonNode l : world.path("lexicals")) {
+            // The names become source text below: nothing but an identifier is taken.
+            if (!LexicalGlobals.isName(l.path(0).asText())) throw new WorldNotKept("not a binding's name: " + l.path(0));
+            names.add(l.path(0).asText());
+        }
+        if (!names.isEmpty()) {
+            // A binding a program declared at run time (a dialogue's eval): declared again, as a let, to take its value.
+            Value unbound = executor.timed(origin, 1, TimedExecutor.EXECUTE, global(origin, LexicalGlobals.unbound(names)),
+                    new Object[]{graph.getMember("push")}, null);
+            for (long i = 0; i < unbound.getArraySize(); i++) {
+                String name = unbound.getArrayElement(i).asString();
+                global(origin, "let " + name + ";");
+            }
+        }
+        Value setLexical = global(origin, LexicalGlobals.setter(names));
+        Value roots = executor.timed(origin, 1, TimedExecutor.EXECUTE, graph.getMember("read"),
+                new Object[]{world.toString(), known, setLexical}, null);
         List<Object> out = new ArrayList<>((int) roots.getArraySize());
         for (long i = 0; i < roots.getArraySize(); i++) out.add(roots.getArrayElement(i));
         return out;
