@@ -33,7 +33,7 @@ class InteractionSnapshotTest {
         String focus;
         try (Interaction i = Interaction.open(errand(), InteractionOptions.sandboxed())) {
             i.task("Deliver", Map.of("door", new Interaction.Js("world.door")));
-            assertInstanceOf(Advice.ProposeExecute.class, i.next().advice().orElseThrow());
+            assertInstanceOf(Reply.Advice.ProposeExecute.class, i.next().advice().orElseThrow());
             focus = i.focus().path();
             assertEquals(2, i.turnsTaken());
             i.snapshot().write(file);
