@@ -60,7 +60,15 @@ search(Max, Result) :-
 start(bfs(_), S0, _, found(S0)) :- goal(S0), !.
 start(bfs(E), S0, Max, Result) :- S1 is S0 + 1, layers(E, S0, S1, 0, Max, Result).
 % A* tests the goal when a state is popped; rk_pop/1 also ends the search when the open list is empty
-start(astar(E), _, _, Result) :- range(astar(E), 0, 2147483647, Outcome), astar_end(Outcome, Result).
+start(astar(E), _, _, Result) :- rounds(astar(E), 1, Outcome), astar_end(Outcome, Result).
+
+% rounds(+Kind, +N, -Outcome): N more elements of an open-ended range (the pops of A*), then twice as many,
+% until one gives an outcome other than open. A single range over 0 .. 2^31 would cost 31 halvings before
+% its first pop, and a problem of a few states would pay them all: a few hundred resolution steps.
+rounds(Kind, N, Outcome) :- range(Kind, 0, N, First), more_rounds(First, Kind, N, Outcome).
+
+more_rounds(open, Kind, N, Outcome) :- !, N2 is N * 2, rounds(Kind, N2, Outcome).
+more_rounds(Outcome, _, _, Outcome).
 
 astar_end(open, stopped) :- !.
 astar_end(Result, Result).
@@ -68,18 +76,23 @@ astar_end(Result, Result).
 % ---- breadth-first ----
 
 % layers(+E, +From, +To, +Depth, +Max, -Result): the states From .. To-1 form the layer at Depth.
-layers(_, From, To, _, _, exhausted) :- From >= To, !.
-layers(_, _, _, Depth, Max, length_limit) :- Depth >= Max, !.
+% (The common case first: tuProlog tries clauses in order, and each failed one is a resolution step.)
 layers(E, From, To, Depth, Max, Result) :-
-    range(layer(E), From, To, Outcome),
+    From < To, Depth < Max, !,
+    layer(E, From, To, Outcome),
     after_layer(Outcome, E, Depth, Max, Result).
+layers(_, From, To, _, _, exhausted) :- From >= To, !.
+layers(_, _, _, _, _, length_limit).
 
-after_layer(found(S), _, _, _, found(S)) :- !.
-after_layer(stopped, _, _, _, stopped) :- !.
-after_layer(open, E, Depth, Max, Result) :-
+% a layer of at most one leaf in one call, without the halving (most layers of a repair problem are small)
+layer(java, From, To, Outcome) :- Size is To - From, Size =< 64, !, rk_expand(From, To, R), expanded(R, Outcome).
+layer(E, From, To, Outcome) :- range(layer(E), From, To, Outcome).
+
+after_layer(open, E, Depth, Max, Result) :- !,
     rk_take_layer(From, To),
     Depth1 is Depth + 1,
     layers(E, From, To, Depth1, Max, Result).
+after_layer(Outcome, _, _, _, Outcome).
 
 % The goal is tested when a state is generated: the first goal state met in a layer, in problem order,
 % ends the search, so the plan is a shortest one and always the same one.
@@ -129,6 +142,7 @@ pushed(open, open) :- !.
 pushed(stop, stopped).
 
 expanded(found(S), found(S)) :- !.
+expanded(open(G, G), open) :- !. % nothing left to test: the library tested the goal, or no state is new
 expanded(open(G0, G1), Outcome) :- !, range(goals, G0, G1, Outcome).
 expanded(stop(G0, G1), Outcome) :- range(goals, G0, G1, Tested), stopped_after(Tested, Outcome).
 
@@ -159,10 +173,3 @@ popped(length_limit, _, length_limit) :- !.
 popped(S, _, found(S)) :- goal(S), !.
 popped(S, java, Outcome) :- !, rk_expand_astar(S, R), pushed(R, Outcome).
 popped(S, prolog, Outcome) :- rk_applicable(S, N), range(pushes(S), 0, N, Outcome).
-
-
-push_one(A, S, Outcome) :- admissible(A, S, I), !, rk_push(S, I, R), pushed(R, Outcome).
-push_one(_, _, open).
-
-pushed(open, open) :- !.
-pushed(stop, stopped).
