@@ -15,7 +15,7 @@ public record Atom(String predicate, List<Term> args) {
 
     /** The predicate indicator, e.g. {@code at/2}. */
     public String indicator() {
-        return predicate + "/" + args.size();
+        return Indicators.of(predicate, args.size());
     }
 
     @Override

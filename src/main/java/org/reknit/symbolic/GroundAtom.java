@@ -20,7 +20,7 @@ public record GroundAtom(String predicate, List<String> args) implements Compara
     }
 
     public String indicator() {
-        return predicate + "/" + args.size();
+        return org.reknit.model.Indicators.of(predicate, args.size());
     }
 
     @Override

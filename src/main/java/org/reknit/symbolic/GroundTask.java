@@ -87,24 +87,49 @@ final class GroundTask {
     }
 
     /**
-     * The ground actions of each operator schema with all their effects, kept by a world for the many
-     * goals asked of it: each goal's task only drops the effects on predicates irrelevant to it.
+     * The ground actions of operator schemas with all their effects, kept by a planner for the many goals and
+     * worlds it is asked about: each goal's task only drops the effects on predicates irrelevant to it, and a
+     * world that differs from an earlier one in its state (the next breakdown, the next trial of a model)
+     * grounds only the schemas it has not seen. A schema's grounding is a function of the schema, the object
+     * lists its parameters and variables range over (in order: they order the actions, hence which shortest
+     * plan is found) and which of its precondition's predicates are fluents; the key is exactly that, compared
+     * by value, so a world with other objects or another vocabulary grounds again. Least recently used
+     * groundings are dropped beyond {@link #MAX_CACHED_ACTIONS} ground actions. Lists kept here are never changed.
      */
     static final class Groundings {
-        private final Map<OperatorSchema, List<AtomAction>> bySchema = new java.util.IdentityHashMap<>();
+        static final int MAX_CACHED_ACTIONS = 200_000;
+
+        private record Key(OperatorSchema op, List<List<String>> domains, List<Boolean> fluentPreconditions) { }
+
+        private final LinkedHashMap<Key, List<AtomAction>> bySchema = new LinkedHashMap<>(64, 0.75f, true);
         private int actions;
+        private long built;
 
         private List<AtomAction> of(OperatorSchema op, PlanningProblem problem, Vocabulary vocabulary) {
-            List<AtomAction> ground = bySchema.get(op);
+            List<Boolean> fluent = new ArrayList<>(op.precondition().size());
+            for (Literal l : op.precondition()) fluent.add(vocabulary.isFluent(l.atom().indicator()));
+            Key key = new Key(op, OperatorVariables.domains(op, problem), fluent);
+            List<AtomAction> ground = bySchema.get(key);
             if (ground == null) {
                 ground = new ArrayList<>();
                 ground(op, problem, vocabulary, null, ground);
-                if (actions + ground.size() <= MAX_GROUND_ACTIONS) {
-                    bySchema.put(op, ground);
+                built++;
+                if (ground.size() <= MAX_CACHED_ACTIONS) {
+                    java.util.Iterator<List<AtomAction>> eldest = bySchema.values().iterator();
+                    while (eldest.hasNext() && actions + ground.size() > MAX_CACHED_ACTIONS) {
+                        actions -= eldest.next().size();
+                        eldest.remove();
+                    }
+                    bySchema.put(key, ground);
                     actions += ground.size();
                 }
             }
             return ground;
+        }
+
+        /** How many schemas were grounded (not found here), for tests. */
+        long built() {
+            return built;
         }
     }
 

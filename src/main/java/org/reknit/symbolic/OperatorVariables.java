@@ -80,6 +80,22 @@ final class OperatorVariables {
         return out;
     }
 
+    /**
+     * The object lists that grounding {@code op} reads, in a fixed order: each parameter's, then each
+     * precondition variable's at its first occurrence (all objects for an untyped one).
+     */
+    static List<List<String>> domains(OperatorSchema op, PlanningProblem problem) {
+        List<List<String>> out = new ArrayList<>();
+        for (Parameter p : op.parameters()) out.add(problem.objectsOf(p.type()));
+        Set<String> seen = new java.util.HashSet<>();
+        for (Literal l : op.precondition()) {
+            for (Term t : l.atom().args()) {
+                if (t instanceof Term.Variable v && seen.add(v.name())) out.add(domain(v.type(), problem));
+            }
+        }
+        return out;
+    }
+
     private static List<String> domain(String type, PlanningProblem problem) {
         if (type != null) return problem.objectsOf(type);
         Set<String> all = new LinkedHashSet<>();

@@ -35,11 +35,12 @@ final class PlanningWorld {
     private final ProblemTheory ruleClauses;
     private final LinkedHashMap<TaskKey, GroundTask> tasks = new LinkedHashMap<>(64, 0.75f, true);
     private int cachedGroundActions;
-    private final GroundTask.Groundings groundings = new GroundTask.Groundings();
+    private final GroundTask.Groundings groundings;
 
     private record TaskKey(BitSet operators, Set<String> predicates) { }
 
-    private PlanningWorld(PlanningProblem problem) {
+    private PlanningWorld(PlanningProblem problem, GroundTask.Groundings groundings) {
+        this.groundings = groundings;
         objectsByType = problem.objectsByType();
         operators = problem.operators();
         initial = problem.initial();
@@ -53,7 +54,12 @@ final class PlanningWorld {
 
     /** @throws IllegalArgumentException when the world is malformed (as {@link Vocabulary#check} says) */
     static PlanningWorld of(PlanningProblem problem) {
-        return new PlanningWorld(problem);
+        return of(problem, new GroundTask.Groundings());
+    }
+
+    /** A world whose schemas' groundings come from (and go to) {@code groundings}, shared with other worlds. */
+    static PlanningWorld of(PlanningProblem problem, GroundTask.Groundings groundings) {
+        return new PlanningWorld(problem, groundings);
     }
 
     boolean isWorldOf(PlanningProblem p) {

@@ -31,9 +31,45 @@ final class PrologSandbox {
             Prolog engine = new Prolog(LIBRARIES.toArray(new String[0]));
             engine.loadLibrary(new Lockdown());
             engine.setWarning(false); // a failing library predicate is reported as "unknown"; Vocabulary checks names
+            quickOccursCheckFlag(engine);
             return engine;
         } catch (InvalidLibraryException e) {
             throw new IllegalStateException("cannot load tuProlog's standard libraries", e);
+        }
+    }
+
+    /**
+     * tuProlog asks {@code FlagManager.isOccursCheckEnabled()} at every clause selection and unification, and
+     * that compares the flag's value by printing it: {@code Struct.toString()} of an atom runs a regular
+     * expression to decide on quotes (about a tenth of a small search's time). The same value with a
+     * {@code toString} that skips the check changes nothing else: {@code isValidValue} matches it as before.
+     */
+    private static void quickOccursCheckFlag(Prolog engine) {
+        Object flags = engine.getFlagManager(); // a package-private class: reached by reflection
+        try {
+            java.lang.reflect.Method get = flags.getClass().getMethod("getFlag", String.class);
+            java.lang.reflect.Method set = flags.getClass().getMethod("setFlag", String.class, Term.class);
+            get.setAccessible(true);
+            set.setAccessible(true);
+            if (get.invoke(flags, "occursCheck") instanceof Struct atom && atom.isAtom()) {
+                set.invoke(flags, "occursCheck", new PrintedAtom(atom.getName()));
+            }
+        } catch (ReflectiveOperationException | RuntimeException e) {
+            // only slower: the flag keeps tuProlog's own value
+        }
+    }
+
+    /** An atom whose name needs no quotes, printed without asking the parser. */
+    private static final class PrintedAtom extends Struct {
+        private static final long serialVersionUID = 1L;
+
+        PrintedAtom(String name) {
+            super(name);
+        }
+
+        @Override
+        public String toString() {
+            return getName();
         }
     }
 

@@ -109,7 +109,7 @@ public final class PrologStripsPlanner implements Planner {
         lastSearchCpuNanos = 0;
         PlanningWorld world = this.world;
         if (world == null || !world.isWorldOf(problem)) {
-            world = PlanningWorld.of(problem); // checks the world; throws before anything is kept
+            world = PlanningWorld.of(problem, groundings); // checks the world; throws before anything is kept
             this.world = world;
         }
         Vocabulary vocabulary = world.vocabulary();
@@ -249,6 +249,8 @@ public final class PrologStripsPlanner implements Planner {
     private final Installed preconditionClauses = new Installed();
     private final Installed goalClauses = new Installed();
     private PlanningWorld world;
+    /** Operator groundings kept across worlds (see {@link GroundTask.Groundings}: keyed on what they depend on). */
+    private final GroundTask.Groundings groundings = new GroundTask.Groundings();
 
     /**
      * Replaces a group's clauses, unless they come from the same source object (world or task) or read
@@ -305,6 +307,11 @@ public final class PrologStripsPlanner implements Planner {
     /** The engine (for {@link PrologAudit}). */
     synchronized Prolog engine() {
         return engine;
+    }
+
+    /** How many operator schemas this planner has grounded (groundings found in its cache are not counted). */
+    synchronized long schemasGrounded() {
+        return groundings.built();
     }
 
     /** Indicators currently added for a problem (for tests that check cleanup). */

@@ -105,6 +105,6 @@ public final class PrologTerms {
     }
 
     public static String indicator(Struct s) {
-        return s.getName() + "/" + s.getArity();
+        return org.reknit.model.Indicators.of(s.getName(), s.getArity());
     }
 }

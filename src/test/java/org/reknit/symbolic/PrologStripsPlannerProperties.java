@@ -165,4 +165,45 @@ class PrologStripsPlannerProperties {
             }
         }
     }
+
+    @Property(tries = 40)
+    void worldsOfOneModelAnswerAsAFreshPlannerWhateverWasGroundedBefore(@ForAll("seeds") long seed,
+                                                                        @ForAll("seeds") long other) {
+        PlanningProblem world = RandomProblems.generateWithRules(seed);
+        java.util.List<String> objects = world.objectsOf("T");
+        java.util.List<String> reversed = new java.util.ArrayList<>(objects);
+        java.util.Collections.reverse(reversed);
+        java.util.List<String> more = new java.util.ArrayList<>(objects);
+        more.add("o9");
+        java.util.List<String> fewer = objects.subList(0, Math.max(1, objects.size() - 1));
+        java.util.Set<String> withDerivedAsFluents = new java.util.HashSet<>(world.declaredFluents());
+        withDerivedAsFluents.addAll(java.util.Set.of("d/1", "e/0"));
+        java.util.List<PlanningProblem> worlds = java.util.List.of(
+                world,
+                world.withInitialAndGoal(RandomProblems.generate(other).initial(), world.goal()), // the next state
+                withObjects(world, reversed),
+                withObjects(world, more),
+                withObjects(world, fewer),
+                new PlanningProblem(world.objectsByType(), world.operators(), world.initial(), world.goal(), "",
+                        java.util.Set.of(), withDerivedAsFluents), // d and e fluents: preconditions judged in Java
+                world);
+        java.util.List<java.util.List<org.reknit.model.Literal>> goals = java.util.List.of(world.goal(),
+                RandomProblems.generateWithRules(other).goal());
+        for (PlanningProblem w : worlds) {
+            for (java.util.List<org.reknit.model.Literal> goal : goals) {
+                PlanningProblem p = w.withInitialAndGoal(w.initial(), goal);
+                PlanResult warm = planner.plan(p, ROOMY);
+                PlanResult fresh = new PrologStripsPlanner().plan(p, ROOMY);
+                String where = "seed " + seed + ", other " + other + ", objects " + w.objectsByType();
+                assertEquals(fresh.status(), warm.status(), where);
+                assertEquals(fresh.plan(), warm.plan(), where);
+                assertEquals(fresh.statesGenerated(), warm.statesGenerated(), where);
+            }
+        }
+    }
+
+    private static PlanningProblem withObjects(PlanningProblem p, java.util.List<String> objects) {
+        return new PlanningProblem(java.util.Map.of("T", objects), p.operators(), p.initial(), p.goal(), p.rules(),
+                p.derivedPredicates(), p.declaredFluents());
+    }
 }

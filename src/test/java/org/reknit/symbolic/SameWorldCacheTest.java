@@ -86,6 +86,37 @@ class SameWorldCacheTest {
     }
 
     @Test
+    void groundingsAreReusedAcrossWorldsOfOneModelAndRedoneWhenTheirObjectsOrVocabularyDiffer() {
+        PrologStripsPlanner warm = new PrologStripsPlanner();
+        PlanningProblem base = base();
+        askAll(warm, base);
+        long grounded = warm.schemasGrounded();
+        assertEquals(3, grounded); // unlock, open, enter
+        // the next breakdowns of one model: other states, nothing grounded again, the answers a fresh planner's
+        askAll(warm, base.withInitialAndGoal(Strips.state("locked(door2)"), List.of()));
+        askAll(warm, world("door1 door2", operators(false), "open(door1), locked(door2)", RULES));
+        assertEquals(grounded, warm.schemasGrounded());
+        // a door more: grounded again (the door1/door2 grounding would never open door3)
+        PlanningProblem three = world("door1 door2 door3", operators(false), "locked(door3)", RULES);
+        PlanResult r = warm.plan(three.withInitialAndGoal(three.initial(), Strips.literals("open(door3)")), BOUNDS);
+        assertEquals("[unlock(door3), open(door3)]", r.plan().toString());
+        assertTrue(warm.schemasGrounded() > grounded);
+        // the doors in the other order: grounded again, since the order decides which shortest plan is found
+        grounded = warm.schemasGrounded();
+        askAll(warm, world("door2 door1", operators(false), "locked(door1), locked(door2)", RULES));
+        assertTrue(warm.schemasGrounded() > grounded);
+        // passable/1 a fluent rather than derived: enter's precondition moves from Prolog to Java, grounded again
+        grounded = warm.schemasGrounded();
+        askAll(warm, new PlanningProblem(base.objectsByType(), base.operators(), Strips.state("locked(door1), passable(door2)"),
+                List.of(), "", Set.of(), Set.of("inside/1", "passable/1")));
+        assertTrue(warm.schemasGrounded() > grounded);
+        // the first world again: its groundings are still kept
+        grounded = warm.schemasGrounded();
+        askAll(warm, base);
+        assertEquals(grounded, warm.schemasGrounded());
+    }
+
+    @Test
     void theSameGoalTwiceInARowAndAlternatingWorlds() {
         PrologStripsPlanner warm = new PrologStripsPlanner();
         PlanningProblem a = base();

@@ -139,6 +139,9 @@ public final class PlannerBenchmark {
                 org.reknit.symbolic.SearchStrategy.class);
         java.io.BufferedReader in = new java.io.BufferedReader(new java.io.InputStreamReader(System.in,
                 java.nio.charset.StandardCharsets.UTF_8));
+        for (org.reknit.symbolic.SearchStrategy strategy : org.reknit.symbolic.SearchStrategy.values()) {
+            warmUp(planners.computeIfAbsent(strategy, PrologStripsPlanner::new), problems());
+        }
         System.out.println("ready");
         System.out.flush();
         for (String line = in.readLine(); line != null; line = in.readLine()) {
@@ -171,6 +174,21 @@ public final class PlannerBenchmark {
                     sorted.length, search[search.length / 2], cpu[cpu.length / 2]);
             System.out.flush();
         }
+    }
+
+    /**
+     * The JIT's share: a fresh JVM plans the door in about 1.5 ms, after 100 calls in 0.2 ms, after some
+     * thousands of calls in 0.03-0.05 ms (search CPU, quiet machine). A repair process is warm after its first
+     * breakdowns; measuring the first problem after 100 calls measured the JIT, not the planner. So the
+     * planner first plans the small problems in turn, WARM_UP_CALLS calls (or WARM_UP_SECONDS) in all.
+     */
+    static final int WARM_UP_CALLS = 4_000;
+    static final int WARM_UP_SECONDS = 40;
+
+    private static void warmUp(PrologStripsPlanner planner, Map<String, PlanningProblem> problems) {
+        long until = System.nanoTime() + WARM_UP_SECONDS * 1_000_000_000L;
+        List<PlanningProblem> all = new ArrayList<>(problems.values());
+        for (int i = 0; i < WARM_UP_CALLS && System.nanoTime() < until; i++) planner.plan(all.get(i % all.size()), BOUNDS);
     }
 
     private static void cold() {
