@@ -108,6 +108,15 @@ public final class ExperimentCommand implements Callable<Integer> {
             err.println("reknit experiment: cannot write results to " + out + ": " + e.getMessage());
             err.flush();
             return EXIT_CANNOT_RUN;
+        } catch (OutOfMemoryError e) {
+            // The launcher bounds the heap to what the paper's shapes need (docs/EVALUATION.md): bigger shapes
+            // or more threads need more, which is the user's call, not a defect.
+            err.println(String.format(Locale.ROOT, "reknit experiment: out of memory with a heap of at most %d MB "
+                    + "(%d threads); give it more, e.g. REKNIT_HEAP=4g scripts/reknit experiment ..., or java -Xmx4g "
+                    + "-jar ..., or use fewer --threads; the trials done so far are in %s",
+                    Runtime.getRuntime().maxMemory() >> 20, threads, partial));
+            err.flush();
+            return EXIT_CANNOT_RUN;
         }
         try {
             List<Path> written = ResultFiles.write(out, results);

@@ -47,6 +47,19 @@ class ExperimentCommandTest {
     }
 
     @Test
+    void outOfMemorySaysHowToGiveItMoreHeapAndExits3(@TempDir Path dir) {
+        Supplier<TrialRunner> hungry = () -> (trial, bounds) -> {
+            throw new OutOfMemoryError("Java heap space");
+        };
+        int code = run(new ExperimentCommand(() -> hungry, () -> TrialProgress.NONE),
+                "--trials", "1", "--out", dir.toString());
+        assertEquals(3, code);
+        assertTrue(err.toString().contains("out of memory with a heap of at most"), err.toString());
+        assertTrue(err.toString().contains("REKNIT_HEAP="), err.toString());
+        assertFalse(err.toString().contains("at org."), "no stack trace");
+    }
+
+    @Test
     void withoutTheRepairLayerItSaysSoAndExits3(@TempDir Path dir) {
         Supplier<TrialRunner> unwired = () -> {
             throw new UnsupportedOperationException("repair layer not wired yet");
