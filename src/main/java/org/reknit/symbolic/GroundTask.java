@@ -4,6 +4,7 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.BitSet;
 import java.util.HashMap;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -41,7 +42,7 @@ final class GroundTask {
         Map<String, List<Integer>> byIndicator = new LinkedHashMap<>();
         for (int i = 0; i < atoms.size(); i++) {
             // keyed as Prolog spells the atom, so that 2.50 in the state and 2.5 in a goal are one fluent
-            idByKey.put(PrologTerms.key(PrologTerms.atom(atoms.get(i))), i);
+            idByKey.put(PrologTerms.key(atoms.get(i)), i);
             byIndicator.computeIfAbsent(atoms.get(i).indicator(), k -> new ArrayList<>()).add(i);
         }
         this.idsByIndicator = new HashMap<>();
@@ -144,17 +145,19 @@ final class GroundTask {
 
         Set<GroundAtom> start = new TreeSet<>();
         for (GroundAtom a : problem.initial()) if (keep.contains(a.indicator())) start.add(a);
-        Set<GroundAtom> reached = new TreeSet<>(start);
+        // hashed rather than sorted while the fixpoint looks atoms up (a tree compares strings at every level)
+        Set<GroundAtom> reached = new HashSet<>(start);
         boolean[] enabled = relax(candidates, reached);
 
         List<GroundAtom> atoms = new ArrayList<>(reached);
+        java.util.Collections.sort(atoms);
         Map<GroundAtom, Integer> ids = new HashMap<>();
         for (int i = 0; i < atoms.size(); i++) ids.put(atoms.get(i), i);
         BitSet initial = new BitSet(atoms.size());
         for (GroundAtom a : start) initial.set(ids.get(a));
 
         List<GroundOperator> operators = new ArrayList<>();
-        Set<GroundAtom> deletable = new TreeSet<>();
+        Set<GroundAtom> deletable = new HashSet<>();
         for (int i = 0; i < candidates.size(); i++) {
             if (!enabled[i]) continue;
             AtomAction c = candidates.get(i);
@@ -181,7 +184,7 @@ final class GroundTask {
         List<Integer> ids = new ArrayList<>();
         for (Literal l : goal) {
             if (!l.positive() || !vocabulary.isFluent(l.atom().indicator()) || !isGround(l.atom())) continue;
-            int id = id(PrologTerms.key(PrologTerms.atom(groundGoalAtom(l.atom()))));
+            int id = id(PrologTerms.key(groundGoalAtom(l.atom())));
             if (id < 0) return null;
             ids.add(id);
         }
@@ -196,7 +199,7 @@ final class GroundTask {
         List<Integer> neg = new ArrayList<>();
         for (Literal l : goal) {
             if (!vocabulary.isFluent(l.atom().indicator()) || !isGround(l.atom())) return null;
-            int id = id(PrologTerms.key(PrologTerms.atom(groundGoalAtom(l.atom()))));
+            int id = id(PrologTerms.key(groundGoalAtom(l.atom())));
             if (l.positive()) {
                 if (id < 0) return null; // never true: leave it to the general test (relaxed reachability says so first)
                 pos.add(id);

@@ -96,6 +96,25 @@ public final class PrologTerms {
         return b.append(')').toString();
     }
 
+    /**
+     * {@code key(atom(a))} without building the term when every argument is a plain name (a letter first, then
+     * letters, digits and {@code _ . + -}): such a symbol is an atom that prints as itself, and no number.
+     * Ground tasks key every atom of every world, and the four patterns per argument were a tenth of that.
+     */
+    static String key(GroundAtom atom) {
+        for (String arg : atom.args()) if (!plainName(arg)) return key(atom(atom));
+        return atom.toString();
+    }
+
+    private static boolean plainName(String symbol) {
+        if (symbol.isEmpty() || symbol.length() > 200 || !Character.isLetter(symbol.charAt(0))) return false;
+        for (int i = 1; i < symbol.length(); i++) {
+            char c = symbol.charAt(i);
+            if (!Character.isLetterOrDigit(c) && c != '_' && c != '.' && c != '+' && c != '-') return false;
+        }
+        return true;
+    }
+
     /** The text of a constant term, or null for variables and compound terms. */
     public static String constantText(Term term) {
         Term t = term.getTerm();
