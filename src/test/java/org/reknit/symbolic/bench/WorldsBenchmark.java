@@ -26,7 +26,8 @@ import org.reknit.symbolic.SymbolicState;
  * along a shortest logistics3x3 plan (28 states, several hundred ground actions), each asked for the add
  * effects of its next step (a one-step plan), so every call sees a world it has not seen just before and the
  * search is tiny. One warm planner; 5 untimed rounds, then ROUNDS rounds timed call by call; prints the median
- * and the 10th percentile per call and a checksum of the answers (the same before and after a change).
+ * and the 10th percentile per call, in wall and in this thread's CPU time (which load inflates less), and a
+ * checksum of the answers (the same before and after a change).
  * usage: java -cp ... WorldsBenchmark [ROUNDS]
  */
 public final class WorldsBenchmark {
@@ -51,20 +52,26 @@ public final class WorldsBenchmark {
         }
         PrologStripsPlanner planner = new PrologStripsPlanner();
         for (int r = 0; r < 5; r++) for (PlanningProblem p : worlds) planner.plan(p, bounds);
+        java.lang.management.ThreadMXBean cpu = java.lang.management.ManagementFactory.getThreadMXBean();
         long[] times = new long[rounds * worlds.size()];
+        long[] cpus = new long[times.length];
         long checksum = 0;
         int n = 0;
         for (int r = 0; r < rounds; r++) {
             for (PlanningProblem p : worlds) {
+                long c0 = cpu.getCurrentThreadCpuTime();
                 long t0 = System.nanoTime();
                 PlanResult result = planner.plan(p, bounds);
-                times[n++] = System.nanoTime() - t0;
+                times[n] = System.nanoTime() - t0;
+                cpus[n++] = cpu.getCurrentThreadCpuTime() - c0;
                 checksum = checksum * 31 + (result.status() + " " + result.plan() + " " + result.statesGenerated()).hashCode();
             }
         }
         Arrays.sort(times);
-        System.out.printf(Locale.ROOT, "worlds=%d calls=%d median_us=%.1f p10_us=%.1f checksum=%d%n", worlds.size(), n,
-                times[n / 2] / 1e3, times[n / 10] / 1e3, checksum);
+        Arrays.sort(cpus);
+        System.out.printf(Locale.ROOT, "worlds=%d calls=%d median_us=%.1f p10_us=%.1f cpu_median_us=%.1f cpu_p10_us=%.1f"
+                + " checksum=%d%n", worlds.size(), n, times[n / 2] / 1e3, times[n / 10] / 1e3, cpus[n / 2] / 1e3,
+                cpus[n / 10] / 1e3, checksum);
     }
 
     private static List<GroundAtom> ground(List<Atom> atoms, Map<String, String> binding) {
