@@ -12,19 +12,7 @@ import picocli.CommandLine.Spec;
  * unexpected exception is reported as a defect and exits 3.
  */
 @Command(name = "reknit", mixinStandardHelpOptions = true, versionProvider = BuildVersion.class,
-        description = "Executes CEA-2018 task models reactively and repairs breakdowns with a STRIPS planner.",
-        subcommands = {
-                CommandLine.HelpCommand.class,
-                ValidateCommand.class,
-                RunCommand.class,
-                ResumeCommand.class,
-                ExperimentCommand.class,
-                PlotCommand.class,
-                ConsoleCommand.class,
-                MergeCommand.class,
-                AssistCommand.class,
-                CompletionCommand.class,
-        })
+        description = "Executes CEA-2018 task models reactively and repairs breakdowns with a STRIPS planner.")
 public final class Main implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -47,7 +35,7 @@ public final class Main implements Callable<Integer> {
     /** Runs the command line with the given output streams; returns the exit code. */
     public static int run(String[] args, PrintWriter out, PrintWriter err) {
         try {
-            return commandLine(out, err).execute(args);
+            return commandLine(out, err, Subcommands.neededFor(args)).execute(args);
         } catch (Throwable t) { // picocli lets Errors through; they are defects too
             return reportDefect(t, err);
         } finally {
@@ -56,8 +44,15 @@ public final class Main implements Callable<Integer> {
         }
     }
 
+    /** The whole command tree. */
     static CommandLine commandLine(PrintWriter out, PrintWriter err) {
+        return commandLine(out, err, Subcommands.all());
+    }
+
+    private static CommandLine commandLine(PrintWriter out, PrintWriter err, Iterable<Object> subcommands) {
         CommandLine cl = new CommandLine(new Main());
+        // Before the settings below: picocli applies them to the subcommands present at the time.
+        for (Object subcommand : subcommands) cl.addSubcommand(subcommand);
         cl.setOut(out);
         cl.setErr(err);
         cl.setParameterExceptionHandler((ex, args) -> {
