@@ -57,7 +57,19 @@ public final class ModelValidation {
      * @return the models and every diagnostic, sorted by file, line and column
      */
     public static LoadResult validate(List<Path> files, ScriptRuntime runtime) {
-        LoadResult loaded = new ModelLoader().load(files);
+        return checkScripts(new ModelLoader().load(files), files, runtime);
+    }
+
+    /**
+     * The passes after loading, for a caller that loads the files itself (so that its runtime can start on
+     * another thread meanwhile).
+     *
+     * @param loaded what {@link ModelLoader#load(List)} gave for the files
+     * @param files the model files, in load order
+     * @param runtime the runtime that parses the models' scripts
+     * @return the models and every diagnostic, sorted by file, line and column
+     */
+    public static LoadResult checkScripts(LoadResult loaded, List<Path> files, ScriptRuntime runtime) {
         return loaded.models().isEmpty() ? loaded : withScriptCheck(loaded, files, runtime);
     }
 

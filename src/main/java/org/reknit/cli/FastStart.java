@@ -3,6 +3,7 @@ package org.reknit.cli;
 import java.io.IOException;
 import java.net.URISyntaxException;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
@@ -85,6 +86,7 @@ final class FastStart {
             Runtime.getRuntime().removeShutdownHook(stopChild);
             if (partial != null && Files.isRegularFile(partial)) {
                 Files.move(partial, archive, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+                deleteEarlierBuilds(archive);
             }
             return Optional.of(code);
         } catch (IOException e) {
@@ -115,6 +117,25 @@ final class FastStart {
             return cache.resolve(name);
         } catch (IOException | RuntimeException e) {
             return null; // no archive: the fast flags alone still save most of the time
+        }
+    }
+
+    /**
+     * Deletes this JDK's archives of earlier builds of the jar beside the given one: a rebuilt jar never
+     * matches them again, and each is some 40 MB. Best effort: one in use stays mapped by its JVM.
+     */
+    static void deleteEarlierBuilds(Path archive) {
+        String name = archive.getFileName().toString();
+        int jdk = name.lastIndexOf('-');
+        int stamp = name.lastIndexOf('-', jdk - 1);
+        if (stamp < 0) return;
+        String glob = name.substring(0, stamp + 1) + "*" + name.substring(jdk);
+        try (DirectoryStream<Path> earlier = Files.newDirectoryStream(archive.toAbsolutePath().getParent(), glob)) {
+            for (Path p : earlier) {
+                if (!p.getFileName().toString().equals(name)) Files.deleteIfExists(p);
+            }
+        } catch (IOException | RuntimeException e) {
+            // an archive left behind costs disk, not correctness
         }
     }
 

@@ -29,6 +29,7 @@ public final class Main implements Callable<Integer> {
         var fast = FastStart.relaunchCommand(args)
                 .flatMap(command -> FastStart.relaunch(command, FastStart.ownJar().map(FastStart::archiveFor).orElse(null)));
         if (fast.isPresent()) System.exit(fast.get());
+        if (ScriptCheckerInAdvance.wanted(args)) ScriptCheckerInAdvance.start();
         System.exit(run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true)));
     }
 

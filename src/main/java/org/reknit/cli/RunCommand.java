@@ -27,9 +27,8 @@ import org.reknit.model.ModelSet;
 import org.reknit.model.SourceLocation;
 import org.reknit.model.TaskClass;
 import org.reknit.model.load.LoadResult;
-import org.reknit.script.GraalScriptRuntime;
+import org.reknit.model.load.ModelLoader;
 import org.reknit.script.RunBudget;
-import org.reknit.script.ScriptPolicy;
 import org.reknit.script.ScriptRuntime;
 import org.reknit.symbolic.Planner;
 import org.reknit.symbolic.PrologStripsPlanner;
@@ -124,13 +123,14 @@ public final class RunCommand implements Callable<Integer> {
             p.warmUp();
             return p;
         });
-        try (ScriptRuntime checker = new GraalScriptRuntime(ScriptPolicy.sandboxed())) {
-            return call(out, err, warmPlanner, checker);
+        LoadResult parsed = new ModelLoader().load(models); // while the checker's GraalJS starts (ScriptCheckerInAdvance)
+        try (ScriptRuntime checker = ScriptCheckerInAdvance.take()) {
+            return call(out, err, warmPlanner, ModelValidation.checkScripts(parsed, models, checker), checker);
         }
     }
 
-    private int call(PrintWriter out, PrintWriter err, CompletableFuture<Planner> warmPlanner, ScriptRuntime checker) {
-        LoadResult loaded = ModelValidation.validate(models, checker);
+    private int call(PrintWriter out, PrintWriter err, CompletableFuture<Planner> warmPlanner, LoadResult loaded,
+            ScriptRuntime checker) {
         if (!loaded.ok()) {
             DiagnosticPrinter.printText(loaded.diagnostics(), err);
             return ExitCodes.BAD_INPUT;

@@ -34,7 +34,7 @@ public final class ValidateCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        ModelValidation validation = noScriptCheck ? new ModelValidation(null) : new ModelValidation();
+        ModelValidation validation = noScriptCheck ? new ModelValidation(null) : new ModelValidation(ScriptCheckerInAdvance::take);
         LoadResult result = validation.validate(files);
         PrintWriter out = spec.commandLine().getOut();
         if (json) {

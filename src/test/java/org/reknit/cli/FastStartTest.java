@@ -46,4 +46,19 @@ class FastStartTest {
         Files.setLastModifiedTime(jar, FileTime.fromMillis(2_000_000L));
         assertNotEquals(first, FastStart.archiveFor(jar), "a rebuilt jar needs a new archive");
     }
+
+    @Test
+    void aNewArchiveDeletesThisJdksArchivesOfEarlierBuildsOnly(@TempDir Path dir) throws IOException {
+        Path jar = Files.writeString(dir.resolve("reknit-1.0.jar"), "not really a jar");
+        Files.setLastModifiedTime(jar, FileTime.fromMillis(1_000_000L));
+        Path old = Files.writeString(FastStart.archiveFor(jar), "old build");
+        String jdk = old.getFileName().toString().substring(old.getFileName().toString().lastIndexOf('-'));
+        Path otherJdk = Files.writeString(dir.resolve(old.getFileName().toString().replace(jdk, "-0ther.jsa")), "other JDK");
+        Path otherJar = Files.writeString(dir.resolve("reknit-2.0-" + "f4240" + jdk), "another jar");
+        Files.setLastModifiedTime(jar, FileTime.fromMillis(2_000_000L));
+        Path current = Files.writeString(FastStart.archiveFor(jar), "this build");
+        FastStart.deleteEarlierBuilds(current);
+        assertFalse(Files.exists(old), "the same jar's earlier build, same JDK");
+        assertTrue(Files.exists(current) && Files.exists(otherJdk) && Files.exists(otherJar));
+    }
 }
