@@ -123,21 +123,39 @@ public final class RunCommand implements Callable<Integer> {
             p.warmUp();
             return p;
         });
-        LoadResult parsed = new ModelLoader().load(models); // while the checker's GraalJS starts (ScriptCheckerInAdvance)
+        // Both while the checker's GraalJS starts (ScriptCheckerInAdvance).
+        LoadResult parsed = new ModelLoader().load(models);
+        ReadScenario read = ReadScenario.of(this::scenario);
         try (ScriptRuntime checker = ScriptCheckerInAdvance.take()) {
-            return call(out, err, warmPlanner, ModelValidation.checkScripts(parsed, models, checker), checker);
+            return call(out, err, warmPlanner, ModelValidation.checkScripts(parsed, models, checker), read, checker);
+        }
+    }
+
+    /** The scenario, read before the models are checked; a problem with it is said only after theirs. */
+    private record ReadScenario(Scenario scenario, RuntimeException problem) {
+        static ReadScenario of(java.util.function.Supplier<Scenario> read) {
+            try {
+                return new ReadScenario(read.get(), null);
+            } catch (RuntimeException e) {
+                return new ReadScenario(null, e);
+            }
+        }
+
+        Scenario get() {
+            if (problem != null) throw problem;
+            return scenario;
         }
     }
 
     private int call(PrintWriter out, PrintWriter err, CompletableFuture<Planner> warmPlanner, LoadResult loaded,
-            ScriptRuntime checker) {
+            ReadScenario read, ScriptRuntime checker) {
         if (!loaded.ok()) {
             DiagnosticPrinter.printText(loaded.diagnostics(), err);
             return ExitCodes.BAD_INPUT;
         }
         Scenario scenario;
         try {
-            scenario = scenario(loaded);
+            scenario = read.get();
         } catch (ScenarioException e) {
             err.println(e.location().line() == 0 ? "reknit: " + e.getMessage() : e.getMessage());
             return ExitCodes.BAD_INPUT;
@@ -214,7 +232,7 @@ public final class RunCommand implements Callable<Integer> {
     }
 
     /** The scenario file's, with the goal and inputs given on the command line in place of its own. */
-    private Scenario scenario(LoadResult loaded) {
+    private Scenario scenario() {
         Scenario file = scenarioFile == null ? null : ScenarioParser.parse(scenarioFile);
         if (file == null && goal == null) return null;
         Scenario s = file != null ? file : Scenario.forGoal(goal);

@@ -21,10 +21,7 @@ class PlotCommandTest {
     private final StringWriter err = new StringWriter();
 
     private int reknit(String... args) {
-        CommandLine cli = new CommandLine(new Main());
-        cli.setOut(new PrintWriter(out, true));
-        cli.setErr(new PrintWriter(err, true));
-        return cli.execute(args);
+        return Main.run(args, new PrintWriter(out, true), new PrintWriter(err, true));
     }
 
     private static void experiment(Path dir, String shapes) {
