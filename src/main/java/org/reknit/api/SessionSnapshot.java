@@ -1,22 +1,16 @@
 package org.reknit.api;
 
-import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
 
-import com.fasterxml.jackson.core.JsonLocation;
-import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
 
 import org.reknit.engine.EngineState;
+import org.reknit.engine.SnapshotFile;
+import org.reknit.model.load.ModelDigest;
 import org.reknit.repair.Repairer;
 import org.reknit.scenario.Scenario;
+import org.reknit.script.RunBudget;
 
 /**
  * The whole state of a {@link Session} between two steps, as JSON (docs/SESSIONS.md, "Snapshot and restore"):
@@ -39,19 +33,18 @@ import org.reknit.scenario.Scenario;
  * @param executed        the report's primitives so far
  * @param scriptErrors    the report's script errors so far
  * @param breakdowns      the report's breakdowns so far
+ * @param budget          the run's budget and what it spent of it (wall time in its calls, script time); null in a
+ *                        snapshot written before budgets were kept, read as the defaults with nothing spent
  */
 public record SessionSnapshot(String format, int version, List<ModelDigest> models, Scenario scenario,
                               EngineState engine, JsonNode world, Repairer.Progress repair,
                               List<Integer> eventsRemaining, int turnsTaken, long stepsTaken, List<String> executed,
-                              List<String> scriptErrors, List<RunReport.BreakdownReport> breakdowns) {
+                              List<String> scriptErrors, List<RunReport.BreakdownReport> breakdowns,
+                              Budget budget) {
     /** The value of {@code format}. */
     public static final String FORMAT = "reknit-session-snapshot";
     /** The version this Reknit writes and reads; raised when a field is removed or changes meaning. */
     public static final int VERSION = 1;
-
-    private static final ObjectMapper JSON = new ObjectMapper()
-            .enable(SerializationFeature.INDENT_OUTPUT)
-            .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES);
 
     /**
      * Copies the lists, so that a snapshot does not change after it is made.
@@ -69,8 +62,10 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      * @param executed        the report's primitives so far
      * @param scriptErrors    the report's script errors so far
      * @param breakdowns      the report's breakdowns so far
+     * @param budget          the run's budget and what it spent, null for the defaults and nothing spent
      */
     public SessionSnapshot {
+        budget = budget == null ? Budget.of(RunBudget.defaults(), RunBudget.Used.NONE) : budget;
         models = List.copyOf(models);
         eventsRemaining = List.copyOf(eventsRemaining);
         executed = List.copyOf(executed);
@@ -79,20 +74,40 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
     }
 
     /**
-     * One model file of the session.
+     * The run's budget as the session ran it (its limits, 0 for off) and what it had spent, in milliseconds: a
+     * restored run goes on with the rest (docs/SESSIONS.md, "Budgets across a restore").
      *
-     * @param file   its name when the snapshot was taken
-     * @param sha256 the SHA-256 (hex) of its text and companion properties ({@link org.reknit.model.load.LoadResult#digests()})
+     * @param wallLimitMillis   the wall-time budget
+     * @param scriptLimitMillis the script-time budget
+     * @param wallUsedMillis    wall time spent inside the run's calls
+     * @param scriptUsedMillis  time scripts ran
      */
-    public record ModelDigest(String file, String sha256) { }
+    public record Budget(long wallLimitMillis, long scriptLimitMillis, long wallUsedMillis, long scriptUsedMillis) {
+        /**
+         * A budget and what was spent of it.
+         *
+         * @param limits the run's budget
+         * @param used   what it spent
+         * @return the two together
+         */
+        public static Budget of(RunBudget limits, RunBudget.Used used) {
+            return new Budget(limits.wall().toMillis(), limits.scripts().toMillis(), used.wallMillis(), used.scriptMillis());
+        }
+
+        /** {@return the limits, as the options of a resumed run take them} */
+        public RunBudget limits() {
+            return new RunBudget(java.time.Duration.ofMillis(wallLimitMillis), java.time.Duration.ofMillis(scriptLimitMillis));
+        }
+
+        /** {@return what was spent} */
+        public RunBudget.Used used() {
+            return new RunBudget.Used(wallUsedMillis, scriptUsedMillis);
+        }
+    }
 
     /** {@return the snapshot as JSON text} */
     public String toJson() {
-        try {
-            return JSON.writeValueAsString(this);
-        } catch (JsonProcessingException e) {
-            throw new IllegalStateException("a snapshot could not be written as JSON", e);
-        }
+        return SnapshotFile.toJson(this);
     }
 
     /**
@@ -102,22 +117,10 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      * @throws SnapshotException when it cannot be written
      */
     public void write(Path file) {
-        Path parent = file.toAbsolutePath().getParent();
-        Path temporary = null;
         try {
-            temporary = Files.createTempFile(parent, ".reknit-snapshot", ".tmp");
-            Files.writeString(temporary, toJson(), StandardCharsets.UTF_8);
-            Files.move(temporary, file, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
-        } catch (IOException e) {
-            throw new SnapshotException(file + ": the snapshot could not be written: " + e.getMessage());
-        } finally {
-            if (temporary != null) {
-                try {
-                    Files.deleteIfExists(temporary);
-                } catch (IOException ignored) {
-                    // moved already, or the directory went away: nothing is left to clean
-                }
-            }
+            SnapshotFile.write(file, toJson());
+        } catch (SnapshotFile.Refused e) {
+            throw new SnapshotException(e.getMessage());
         }
     }
 
@@ -129,15 +132,11 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      * @throws SnapshotException naming the file (and line) when it is missing or not a snapshot of this version
      */
     public static SessionSnapshot read(Path file) {
-        String text;
         try {
-            text = Files.readString(file, StandardCharsets.UTF_8);
-        } catch (NoSuchFileException e) {
-            throw new SnapshotException(file + ": no such file");
-        } catch (IOException | java.io.UncheckedIOException e) {
-            throw new SnapshotException(file + ": cannot read the snapshot: " + e.getMessage());
+            return parse(file.toString(), SnapshotFile.read(file));
+        } catch (SnapshotFile.Refused e) {
+            throw new SnapshotException(e.getMessage());
         }
-        return parse(file.toString(), text);
     }
 
     /**
@@ -149,39 +148,15 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      * @throws SnapshotException naming the file (and line) when the text is not a snapshot of this version
      */
     public static SessionSnapshot parse(String name, String json) {
-        JsonNode tree;
+        SessionSnapshot s;
         try {
-            tree = JSON.readTree(json);
-        } catch (JsonProcessingException e) {
-            throw new SnapshotException(name + where(e.getLocation()) + ": not JSON: " + e.getOriginalMessage());
+            s = SnapshotFile.parse(name, json, FORMAT, VERSION, SessionSnapshot.class);
+        } catch (SnapshotFile.Refused e) {
+            throw new SnapshotException(e.getMessage());
         }
-        if (tree == null || !tree.isObject() || !FORMAT.equals(tree.path("format").asText(null))) {
-            throw new SnapshotException(name + ": not a Reknit session snapshot (no \"format\": \"" + FORMAT + "\")");
+        if (s.engine() == null || s.world() == null || s.scenario() == null || s.repair() == null) {
+            throw new SnapshotException(name + ": the snapshot is incomplete (engine, world, scenario and repair are needed)");
         }
-        if (tree.path("version").asInt(-1) != VERSION) {
-            throw new SnapshotException(name + ": a snapshot of format version " + tree.path("version")
-                    + "; this Reknit reads version " + VERSION);
-        }
-        try {
-            SessionSnapshot s = JSON.treeToValue(tree, SessionSnapshot.class);
-            if (s.engine() == null || s.world() == null || s.scenario() == null || s.repair() == null) {
-                throw new SnapshotException(name + ": the snapshot is incomplete (engine, world, scenario and repair are needed)");
-            }
-            return s;
-        } catch (JsonProcessingException e) {
-            throw new SnapshotException(name + ": not a valid snapshot: " + firstLine(e.getOriginalMessage()));
-        } catch (IllegalArgumentException | NullPointerException e) {
-            throw new SnapshotException(name + ": not a valid snapshot: " + e.getMessage());
-        }
-    }
-
-    private static String where(JsonLocation at) {
-        return at == null || at.getLineNr() < 1 ? "" : ":" + at.getLineNr() + ":" + at.getColumnNr();
-    }
-
-    private static String firstLine(String message) {
-        if (message == null) return "a field has the wrong type";
-        int nl = message.indexOf('\n');
-        return nl < 0 ? message : message.substring(0, nl);
+        return s;
     }
 }
