@@ -14,8 +14,6 @@ import org.reknit.model.Diagnostic;
  * whole file (it is missing, unreadable, too big) has no line: it is said as "reknit: file: message".
  */
 public final class DiagnosticPrinter {
-    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
-
     private DiagnosticPrinter() {
     }
 
@@ -29,11 +27,19 @@ public final class DiagnosticPrinter {
     }
 
     public static void printJson(List<Diagnostic> diagnostics, PrintWriter out) {
-        List<Map<String, Object>> rows = diagnostics.stream().map(DiagnosticPrinter::row).toList();
-        try {
-            out.println(JSON.writeValueAsString(rows));
-        } catch (JsonProcessingException e) {
-            throw new IllegalStateException("cannot write diagnostics as JSON", e);
+        out.println(Json.write(diagnostics.stream().map(DiagnosticPrinter::row).toList()));
+    }
+
+    /** Jackson only for --json: in a class of its own, text output never loads its few hundred classes. */
+    private static final class Json {
+        private static final ObjectMapper MAPPER = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+
+        static String write(List<Map<String, Object>> rows) {
+            try {
+                return MAPPER.writeValueAsString(rows);
+            } catch (JsonProcessingException e) {
+                throw new IllegalStateException("cannot write diagnostics as JSON", e);
+            }
         }
     }
 

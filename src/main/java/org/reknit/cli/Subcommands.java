@@ -1,10 +1,7 @@
 package org.reknit.cli;
 
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
-import java.util.function.Supplier;
 import picocli.CommandLine;
 
 /**
@@ -14,20 +11,9 @@ import picocli.CommandLine;
  * the whole tree would, since a subcommand's own options and messages do not depend on its siblings.
  */
 final class Subcommands {
-    private static final Map<String, Supplier<Object>> BY_NAME = new LinkedHashMap<>();
-
-    static {
-        BY_NAME.put("help", CommandLine.HelpCommand::new);
-        BY_NAME.put("validate", ValidateCommand::new);
-        BY_NAME.put("run", RunCommand::new);
-        BY_NAME.put("resume", ResumeCommand::new);
-        BY_NAME.put("experiment", ExperimentCommand::new);
-        BY_NAME.put("plot", PlotCommand::new);
-        BY_NAME.put("console", ConsoleCommand::new);
-        BY_NAME.put("merge", MergeCommand::new);
-        BY_NAME.put("assist", AssistCommand::new);
-        BY_NAME.put("completion", CompletionCommand::new);
-    }
+    /** In usage order. */
+    private static final List<String> NAMES = List.of("help", "validate", "run", "resume", "experiment", "plot",
+            "console", "merge", "assist", "completion");
 
     /** Commands that describe the others (help, the completion script) need the whole tree. */
     private static final List<String> NEED_ALL = List.of("help", "completion");
@@ -35,10 +21,30 @@ final class Subcommands {
     private Subcommands() {
     }
 
+    /**
+     * A new instance of the named command. A switch, not a table of constructor references: resolving a
+     * reference loads its class, and verifying that loads what its code catches and stores (Jackson, for one).
+     */
+    private static Object make(String name) {
+        return switch (name) {
+            case "help" -> new CommandLine.HelpCommand();
+            case "validate" -> new ValidateCommand();
+            case "run" -> new RunCommand();
+            case "resume" -> new ResumeCommand();
+            case "experiment" -> new ExperimentCommand();
+            case "plot" -> new PlotCommand();
+            case "console" -> new ConsoleCommand();
+            case "merge" -> new MergeCommand();
+            case "assist" -> new AssistCommand();
+            case "completion" -> new CompletionCommand();
+            default -> throw new IllegalArgumentException("no command " + name);
+        };
+    }
+
     /** Every subcommand, new instances. */
     static List<Object> all() {
         List<Object> all = new ArrayList<>();
-        BY_NAME.values().forEach(make -> all.add(make.get()));
+        for (String name : NAMES) all.add(make(name));
         return all;
     }
 
@@ -47,12 +53,12 @@ final class Subcommands {
      * option, a mistake (whose suggestions come from all names), or a command that describes the others.
      */
     static List<Object> neededFor(String[] args) {
-        if (args.length == 0 || NEED_ALL.contains(args[0]) || !BY_NAME.containsKey(args[0])) return all();
-        return List.of(BY_NAME.get(args[0]).get());
+        if (args.length == 0 || NEED_ALL.contains(args[0]) || !NAMES.contains(args[0])) return all();
+        return List.of(make(args[0]));
     }
 
     /** The names, in usage order (for the test that keeps them equal to the commands' own). */
     static List<String> names() {
-        return List.copyOf(BY_NAME.keySet());
+        return NAMES;
     }
 }
