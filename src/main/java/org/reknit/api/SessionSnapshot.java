@@ -117,11 +117,7 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      * @throws SnapshotException when it cannot be written
      */
     public void write(Path file) {
-        try {
-            SnapshotFile.write(file, toJson());
-        } catch (SnapshotFile.Refused e) {
-            throw new SnapshotException(e.getMessage());
-        }
+        SnapshotFile.write(file, toJson(), SnapshotException::new);
     }
 
     /**
@@ -132,11 +128,7 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      * @throws SnapshotException naming the file (and line) when it is missing or not a snapshot of this version
      */
     public static SessionSnapshot read(Path file) {
-        try {
-            return parse(file.toString(), SnapshotFile.read(file));
-        } catch (SnapshotFile.Refused e) {
-            throw new SnapshotException(e.getMessage());
-        }
+        return parse(file.toString(), SnapshotFile.read(file, SnapshotException::new));
     }
 
     /**
@@ -148,12 +140,7 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      * @throws SnapshotException naming the file (and line) when the text is not a snapshot of this version
      */
     public static SessionSnapshot parse(String name, String json) {
-        SessionSnapshot s;
-        try {
-            s = SnapshotFile.parse(name, json, FORMAT, VERSION, SessionSnapshot.class);
-        } catch (SnapshotFile.Refused e) {
-            throw new SnapshotException(e.getMessage());
-        }
+        SessionSnapshot s = SnapshotFile.parse(name, json, FORMAT, VERSION, SessionSnapshot.class, SnapshotException::new);
         if (s.engine() == null || s.world() == null || s.scenario() == null || s.repair() == null) {
             throw new SnapshotException(name + ": the snapshot is incomplete (engine, world, scenario and repair are needed)");
         }

@@ -6,6 +6,7 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.util.function.Function;
 
 import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonProcessingException;
@@ -17,21 +18,14 @@ import com.fasterxml.jackson.databind.SerializationFeature;
 /**
  * The file side of a snapshot whose tree is an {@link EngineState} (a session's, a dialogue's): JSON written
  * whole or not at all, read back with its {@code format} and {@code version} checked before anything else, so
- * that another file is refused with a message naming it. Failures are {@link Refused}, which the snapshot's own
- * class turns into its exception.
+ * that another file is refused with a message naming it. Failures are thrown as the snapshot's own exception,
+ * made by the {@code refusal} each method takes from a message.
  */
 public final class SnapshotFile {
     /** Jackson as every snapshot uses it: indented, and a missing number is an error, not a zero. */
     public static final ObjectMapper JSON = new ObjectMapper()
             .enable(SerializationFeature.INDENT_OUTPUT)
             .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES);
-
-    /** Why a snapshot file could not be written or read, naming the file (and line). */
-    public static final class Refused extends RuntimeException {
-        Refused(String message) {
-            super(message);
-        }
-    }
 
     private SnapshotFile() { }
 
@@ -52,11 +46,11 @@ public final class SnapshotFile {
     /**
      * Writes the text to a file, whole or not at all (a temporary file beside it is moved into place).
      *
-     * @param file where to write
-     * @param json the text
-     * @throws Refused when it cannot be written
+     * @param file    where to write
+     * @param json    the text
+     * @param refusal makes the exception thrown from a message naming the file
      */
-    public static void write(Path file, String json) {
+    public static void write(Path file, String json, Function<String, ? extends RuntimeException> refusal) {
         Path parent = file.toAbsolutePath().getParent();
         Path temporary = null;
         try {
@@ -64,7 +58,7 @@ public final class SnapshotFile {
             Files.writeString(temporary, json, StandardCharsets.UTF_8);
             Files.move(temporary, file, StandardCopyOption.REPLACE_EXISTING);
         } catch (IOException e) {
-            throw new Refused(file + ": the snapshot could not be written: " + e.getMessage());
+            throw refusal.apply(file + ": the snapshot could not be written: " + e.getMessage());
         } finally {
             if (temporary != null) {
                 try {
@@ -79,17 +73,17 @@ public final class SnapshotFile {
     /**
      * Reads a snapshot file's text.
      *
-     * @param file the file
+     * @param file    the file
+     * @param refusal makes the exception thrown, from a message naming the file, when it is missing or unreadable
      * @return its text
-     * @throws Refused naming the file when it is missing or unreadable
      */
-    public static String read(Path file) {
+    public static String read(Path file, Function<String, ? extends RuntimeException> refusal) {
         try {
             return Files.readString(file, StandardCharsets.UTF_8);
         } catch (NoSuchFileException e) {
-            throw new Refused(file + ": no such file");
+            throw refusal.apply(file + ": no such file");
         } catch (IOException | java.io.UncheckedIOException e) {
-            throw new Refused(file + ": cannot read the snapshot: " + e.getMessage());
+            throw refusal.apply(file + ": cannot read the snapshot: " + e.getMessage());
         }
     }
 
@@ -101,30 +95,32 @@ public final class SnapshotFile {
      * @param format  the {@code format} the text must have
      * @param version the {@code version} it must have
      * @param type    the record
+     * @param refusal makes the exception thrown, from a message naming the file (and line), when the text is not
+     *                such a snapshot
      * @param <T>     the record's type
      * @return the record
-     * @throws Refused naming the file (and line) when the text is not such a snapshot
      */
-    public static <T> T parse(String name, String json, String format, int version, Class<T> type) {
+    public static <T> T parse(String name, String json, String format, int version, Class<T> type,
+                              Function<String, ? extends RuntimeException> refusal) {
         JsonNode tree;
         try {
             tree = JSON.readTree(json);
         } catch (JsonProcessingException e) {
-            throw new Refused(name + where(e.getLocation()) + ": not JSON: " + e.getOriginalMessage());
+            throw refusal.apply(name + where(e.getLocation()) + ": not JSON: " + e.getOriginalMessage());
         }
         if (tree == null || !tree.isObject() || !format.equals(tree.path("format").asText(null))) {
-            throw new Refused(name + ": not a Reknit " + format.replace("reknit-", "").replace('-', ' ')
+            throw refusal.apply(name + ": not a Reknit " + format.replace("reknit-", "").replace('-', ' ')
                     + " (no \"format\": \"" + format + "\")");
         }
         if (tree.path("version").asInt(-1) != version) {
-            throw new Refused(name + ": a snapshot of format version " + tree.path("version") + "; this Reknit reads version " + version);
+            throw refusal.apply(name + ": a snapshot of format version " + tree.path("version") + "; this Reknit reads version " + version);
         }
         try {
             return JSON.treeToValue(tree, type);
         } catch (JsonProcessingException e) {
-            throw new Refused(name + ": not a valid snapshot: " + firstLine(e.getOriginalMessage()));
+            throw refusal.apply(name + ": not a valid snapshot: " + firstLine(e.getOriginalMessage()));
         } catch (IllegalArgumentException | NullPointerException e) {
-            throw new Refused(name + ": not a valid snapshot: " + e.getMessage());
+            throw refusal.apply(name + ": not a valid snapshot: " + e.getMessage());
         }
     }
 

@@ -135,11 +135,7 @@ public record InteractionSnapshot(String format, int version, List<ModelDigest> 
      * @throws InteractionException when it cannot be written
      */
     public void write(Path file) {
-        try {
-            SnapshotFile.write(file, toJson());
-        } catch (SnapshotFile.Refused e) {
-            throw new InteractionException(e.getMessage());
-        }
+        SnapshotFile.write(file, toJson(), InteractionException::new);
     }
 
     /**
@@ -150,11 +146,7 @@ public record InteractionSnapshot(String format, int version, List<ModelDigest> 
      * @throws InteractionException naming the file (and line) when it is missing or not a dialogue snapshot of this version
      */
     public static InteractionSnapshot read(Path file) {
-        try {
-            return parse(file.toString(), SnapshotFile.read(file));
-        } catch (SnapshotFile.Refused e) {
-            throw new InteractionException(e.getMessage());
-        }
+        return parse(file.toString(), SnapshotFile.read(file, InteractionException::new));
     }
 
     /**
@@ -166,12 +158,7 @@ public record InteractionSnapshot(String format, int version, List<ModelDigest> 
      * @throws InteractionException naming the file (and line) when the text is not a dialogue snapshot of this version
      */
     public static InteractionSnapshot parse(String name, String json) {
-        InteractionSnapshot s;
-        try {
-            s = SnapshotFile.parse(name, json, FORMAT, VERSION, InteractionSnapshot.class);
-        } catch (SnapshotFile.Refused e) {
-            throw new InteractionException(e.getMessage());
-        }
+        InteractionSnapshot s = SnapshotFile.parse(name, json, FORMAT, VERSION, InteractionSnapshot.class, InteractionException::new);
         if (s.engine() == null || s.world() == null || s.models() == null) {
             throw new InteractionException(name + ": the snapshot is incomplete (models, engine and world are needed)");
         }

@@ -86,29 +86,28 @@ class SnapshotBudgetTest {
         return json.replaceAll("\"(wall|script)UsedMillis\" : \\d+", "\"$1UsedMillis\" : 0");
     }
 
-    @Test
-    void theScriptTimeSpentBeforeTheSnapshotCountsAfterTheRestore() throws IOException {
-        RunOptions options = budget(0, 2_000);
+    /** Three ticks spent 1.5 s of a 2 s budget: after the restore the fourth tick spends the rest. */
+    private void spentBeforeCountsAfter(RunOptions options, RunBudget.Kind kind) throws IOException {
         String json = afterThreeTicks(options);
-        assertTrue(SessionSnapshot.parse("spin@3", json).budget().scriptUsedMillis() >= 1_400, json);
+        SessionSnapshot.Budget budget = SessionSnapshot.parse("spin@3", json).budget();
+        long used = kind == RunBudget.Kind.SCRIPT_TIME ? budget.scriptUsedMillis() : budget.wallUsedMillis();
+        assertTrue(used >= 1_400, json);
         RunReport carried = restoredRun(json, options);
         assertEquals(RunOutcome.FAILED, carried.outcome(), carried.reason());
-        assertEquals(RunBudget.Kind.SCRIPT_TIME, carried.stoppedBy());
+        assertEquals(kind, carried.stoppedBy());
         assertTrue(carried.executed().size() < 5, carried.executed().toString());
         RunReport afresh = restoredRun(withNothingSpent(json), options);
         assertEquals(RunOutcome.SUCCEEDED, afresh.outcome(), "two more ticks fit in a fresh budget: " + afresh.reason());
     }
 
     @Test
+    void theScriptTimeSpentBeforeTheSnapshotCountsAfterTheRestore() throws IOException {
+        spentBeforeCountsAfter(budget(0, 2_000), RunBudget.Kind.SCRIPT_TIME);
+    }
+
+    @Test
     void theWallTimeSpentInTheRunBeforeTheSnapshotCountsAfterTheRestore() throws IOException {
-        RunOptions options = budget(2_000, 0);
-        String json = afterThreeTicks(options);
-        assertTrue(SessionSnapshot.parse("spin@3", json).budget().wallUsedMillis() >= 1_400, json);
-        RunReport carried = restoredRun(json, options);
-        assertEquals(RunOutcome.FAILED, carried.outcome(), carried.reason());
-        assertEquals(RunBudget.Kind.WALL_TIME, carried.stoppedBy());
-        RunReport afresh = restoredRun(withNothingSpent(json), options);
-        assertEquals(RunOutcome.SUCCEEDED, afresh.outcome(), "two more ticks fit in a fresh budget: " + afresh.reason());
+        spentBeforeCountsAfter(budget(2_000, 0), RunBudget.Kind.WALL_TIME);
     }
 
     @Test

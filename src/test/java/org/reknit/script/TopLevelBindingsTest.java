@@ -29,21 +29,15 @@ class TopLevelBindingsTest {
             """;
 
     private static GraalScriptRuntime started(String init) {
-        GraalScriptRuntime js = new GraalScriptRuntime(ScriptPolicy.sandboxed());
-        js.runGlobal(init, "init");
-        js.rememberInitWorld();
-        return js;
+        return WorldGraphTest.started(init);
     }
 
     private static boolean truth(GraalScriptRuntime js, String expression) {
-        return Boolean.TRUE.equals(js.toJava(js.evalGlobal(expression, "check")));
+        return WorldGraphTest.truth(js, expression);
     }
 
     private static GraalScriptRuntime moved(GraalScriptRuntime from, String init) {
-        com.fasterxml.jackson.databind.JsonNode json = from.saveWorld(List.of(), List.of());
-        GraalScriptRuntime to = started(init);
-        to.loadWorld(json);
-        return to;
+        return WorldGraphTest.moved(from, init, List.of());
     }
 
     @Test

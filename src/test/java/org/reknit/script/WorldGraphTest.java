@@ -21,19 +21,19 @@ class WorldGraphTest {
             """;
 
     /** A runtime after the init scripts, as a session makes it. */
-    private static GraalScriptRuntime started(String init) {
+    static GraalScriptRuntime started(String init) {
         GraalScriptRuntime js = new GraalScriptRuntime(ScriptPolicy.sandboxed());
         js.runGlobal(init, "init");
         js.rememberInitWorld();
         return js;
     }
 
-    private static boolean truth(GraalScriptRuntime js, String expression) {
+    static boolean truth(GraalScriptRuntime js, String expression) {
         return Boolean.TRUE.equals(js.toJava(js.evalGlobal(expression, "check")));
     }
 
     /** Saves {@code roots} (global expressions) from {@code from}, restores them into a fresh runtime made by {@code init}. */
-    private static GraalScriptRuntime moved(GraalScriptRuntime from, String init, List<String> roots) {
+    static GraalScriptRuntime moved(GraalScriptRuntime from, String init, List<String> roots) {
         List<Object> values = roots.stream().map(r -> from.evalGlobal(r, "root")).toList();
         com.fasterxml.jackson.databind.JsonNode json = from.saveWorld(roots, values);
         GraalScriptRuntime to = started(init);
