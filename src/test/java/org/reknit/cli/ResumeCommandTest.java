@@ -47,6 +47,22 @@ class ResumeCommandTest {
     }
 
     @Test
+    void resumeGoesOnWithTheSavedRunsBudgetAndWhatItSpent(@TempDir Path dir) throws Exception {
+        Path file = dir.resolve("s.json");
+        Run saved = ValidateCommandTest.reknit("run", DOOR, "--scenario", NESTED, "--json", "--max-run-ms", "123456",
+                "--max-script-total-ms", "65432", "--save-at", "3", file.toString());
+        assertEquals(0, saved.exit(), saved.err());
+        JsonNode budget = JSON.readTree(Files.readString(file)).get("budget");
+        assertEquals(123456, budget.get("wallLimitMillis").asLong());
+        assertEquals(65432, budget.get("scriptLimitMillis").asLong());
+        // As if the scripts had spent the whole script budget before the snapshot: the resumed run has none left.
+        Files.writeString(file, Files.readString(file).replaceAll("\"scriptUsedMillis\" : \\d+", "\"scriptUsedMillis\" : 65432"));
+        Run resumed = ValidateCommandTest.reknit("resume", file.toString(), "--json");
+        assertEquals(1, resumed.exit(), resumed.out() + resumed.err());
+        assertEquals("SCRIPT_TIME", JSON.readTree(resumed.out()).get("stoppedBy").asText(), resumed.out());
+    }
+
+    @Test
     void theTextTraceSaysWhereTheSnapshotIsAndResumeEndsAsRunDoes(@TempDir Path dir) {
         Path file = dir.resolve("door.snapshot.json");
         Run saved = ValidateCommandTest.reknit("run", DOOR, "--scenario", "models/door.scenario.json", "--save-at", "3", file.toString());

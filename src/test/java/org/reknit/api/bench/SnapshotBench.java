@@ -26,8 +26,8 @@ import org.reknit.scenario.ScenarioParser;
  * to restore it ({@code SessionSnapshot.parse} and {@code Session.restore}: a new runtime, the init scripts, the world
  * and the tree). Each round times {@code N} snapshots and {@code N} restores after a warm-up; the medians of each
  * round are printed, then the median over the rounds. Usage: {@code SnapshotBench MODEL ROUNDS N}, MODEL one of
- * {@code door} (door.xml, door-nested), {@code generated} (an experiment trial of shape 4x3x3, seed 7, level 0.5),
- * {@code corpus} (Disco's Test.xml, RepeatingAll; skipped without ../shared/corpus). The machine is shared: compare
+ * {@code door} (door.xml, door-nested), {@code generated} (an experiment trial of shape 3x3x4, seed 7, level 0.5),
+ * {@code corpus} (Disco's Team.xml, _Strategy1; skipped without ../shared/corpus). The machine is shared: compare
  * medians and ratios, with the load.
  */
 public final class SnapshotBench {
@@ -41,8 +41,8 @@ public final class SnapshotBench {
             case "door" -> new Case("door (door-nested)", () -> new ModelLoader().load(Path.of("models/door.xml")),
                     ScenarioParser.parse(Path.of("models/door-nested.scenario.json")));
             case "generated" -> {
-                GeneratedTrial t = new SyntheticModelGenerator().generate(Shape.parse("4x3x3"), 0.5, 0, 7);
-                yield new Case("generated " + t.name() + " (4x3x3)", () -> new ModelLoader().loadString(t.name() + ".xml", t.modelXml()),
+                GeneratedTrial t = new SyntheticModelGenerator().generate(Shape.parse("3x3x4"), 0.5, 0, 7);
+                yield new Case("generated " + t.name() + " (3x3x4)", () -> new ModelLoader().loadString(t.name() + ".xml", t.modelXml()),
                         ScenarioParser.parse(t.name() + ".scenario.json", t.scenarioJson()));
             }
             case "corpus" -> {
@@ -51,9 +51,9 @@ public final class SnapshotBench {
                     System.out.println("corpus: skipped, ../shared/corpus is not beside the repository");
                     yield null;
                 }
-                yield new Case("corpus Test.xml RepeatingAll", () -> new ModelLoader().load(
-                        List.of(disco.resolve("Disco.xml"), disco.resolve("Test.xml"))),
-                        new Scenario("<bench>", "RepeatingAll", new SourceLocation("<bench>", 0, 0), java.util.Map.of(),
+                yield new Case("corpus Team.xml _Strategy1", () -> new ModelLoader().load(
+                        List.of(disco.resolve("Disco.xml"), disco.resolve("Team.xml"))),
+                        new Scenario("<bench>", "_Strategy1", new SourceLocation("<bench>", 0, 0), java.util.Map.of(),
                                 java.util.Map.of(), List.of(), null, null));
             }
             default -> throw new IllegalArgumentException("MODEL: door | generated | corpus");
@@ -84,7 +84,8 @@ public final class SnapshotBench {
                     long t0 = System.nanoTime();
                     String text = s.snapshot().toJson();
                     w.add((System.nanoTime() - t0) / 1e6);
-                    if (text.length() != json.length()) throw new IllegalStateException("the snapshot changed size");
+                    // Only the budget's figures (times spent) differ from one snapshot to the next.
+                    if (Math.abs(text.length() - json.length()) > 20) throw new IllegalStateException("the snapshot changed size");
                 }
                 long t0 = System.nanoTime();
                 try (Session s = Session.restore(models, SessionSnapshot.parse("bench", json), options)) {
