@@ -86,7 +86,10 @@ class SnapshotBudgetTest {
         return json.replaceAll("\"(wall|script)UsedMillis\" : \\d+", "\"$1UsedMillis\" : 0");
     }
 
-    /** Three ticks spent 1.5 s of a 2 s budget: after the restore the fourth tick spends the rest. */
+    /**
+     * Three ticks spent 1.5 s of a 2.4 s budget: after the restore the two ticks left need 1 s more, so the run stops
+     * whatever the machine's load adds; a fresh budget would take them with 1.4 s to spare.
+     */
     private void spentBeforeCountsAfter(RunOptions options, RunBudget.Kind kind) throws IOException {
         String json = afterThreeTicks(options);
         SessionSnapshot.Budget budget = SessionSnapshot.parse("spin@3", json).budget();
@@ -102,22 +105,29 @@ class SnapshotBudgetTest {
 
     @Test
     void theScriptTimeSpentBeforeTheSnapshotCountsAfterTheRestore() throws IOException {
-        spentBeforeCountsAfter(budget(0, 2_000), RunBudget.Kind.SCRIPT_TIME);
+        spentBeforeCountsAfter(budget(0, 2_400), RunBudget.Kind.SCRIPT_TIME);
     }
 
     @Test
     void theWallTimeSpentInTheRunBeforeTheSnapshotCountsAfterTheRestore() throws IOException {
-        spentBeforeCountsAfter(budget(2_000, 0), RunBudget.Kind.WALL_TIME);
+        spentBeforeCountsAfter(budget(2_400, 0), RunBudget.Kind.WALL_TIME);
     }
 
     @Test
     void aPauseBetweenTwoCallsSpendsNoWallTime() throws Exception {
         long k = stepsToThreeTicks();
-        try (Session s = Session.open(spinner(), SPIN, budget(3_500, 0))) {
+        try (Session s = Session.open(spinner(), SPIN, budget(60_000, 0))) {
             assertTrue(s.runSteps((int) k).isEmpty());
-            Thread.sleep(2_000); // counted, this pause and the five ticks would pass 3.5 s
+            long before = s.snapshot().budget().wallUsedMillis();
+            assertTrue(before >= 1_400, "three ticks ran in the call: " + before);
+            Thread.sleep(1_000);
+            assertEquals(before, s.snapshot().budget().wallUsedMillis(), "the pause spent nothing");
+            long start = System.nanoTime();
             RunReport r = s.run();
+            long call = (System.nanoTime() - start) / 1_000_000;
             assertEquals(RunOutcome.SUCCEEDED, r.outcome(), r.reason());
+            long after = s.snapshot().budget().wallUsedMillis();
+            assertTrue(after - before <= call && after - before >= 900, "only the second call counted: " + (after - before));
         }
     }
 
