@@ -127,7 +127,8 @@ class SnapshotBudgetTest {
             long call = (System.nanoTime() - start) / 1_000_000;
             assertEquals(RunOutcome.SUCCEEDED, r.outcome(), r.reason());
             long after = s.snapshot().budget().wallUsedMillis();
-            assertTrue(after - before <= call && after - before >= 900, "only the second call counted: " + (after - before));
+            assertTrue(after - before <= call + 1 && after - before >= 900, "only the second call counted (ms, each figure rounded down): "
+                    + (after - before) + " of " + call);
         }
     }
 
