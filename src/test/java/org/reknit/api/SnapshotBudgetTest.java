@@ -86,39 +86,49 @@ class SnapshotBudgetTest {
         return json.replaceAll("\"(wall|script)UsedMillis\" : \\d+", "\"$1UsedMillis\" : 0");
     }
 
-    @Test
-    void theScriptTimeSpentBeforeTheSnapshotCountsAfterTheRestore() throws IOException {
-        RunOptions options = budget(0, 2_000);
+    /**
+     * Three ticks spent 1.5 s of a 2.4 s budget: after the restore the two ticks left need 1 s more, so the run stops
+     * whatever the machine's load adds; a fresh budget would take them with 1.4 s to spare.
+     */
+    private void spentBeforeCountsAfter(RunOptions options, RunBudget.Kind kind) throws IOException {
         String json = afterThreeTicks(options);
-        assertTrue(SessionSnapshot.parse("spin@3", json).budget().scriptUsedMillis() >= 1_400, json);
+        SessionSnapshot.Budget budget = SessionSnapshot.parse("spin@3", json).budget();
+        long used = kind == RunBudget.Kind.SCRIPT_TIME ? budget.scriptUsedMillis() : budget.wallUsedMillis();
+        assertTrue(used >= 1_400, json);
         RunReport carried = restoredRun(json, options);
         assertEquals(RunOutcome.FAILED, carried.outcome(), carried.reason());
-        assertEquals(RunBudget.Kind.SCRIPT_TIME, carried.stoppedBy());
+        assertEquals(kind, carried.stoppedBy());
         assertTrue(carried.executed().size() < 5, carried.executed().toString());
         RunReport afresh = restoredRun(withNothingSpent(json), options);
         assertEquals(RunOutcome.SUCCEEDED, afresh.outcome(), "two more ticks fit in a fresh budget: " + afresh.reason());
     }
 
     @Test
+    void theScriptTimeSpentBeforeTheSnapshotCountsAfterTheRestore() throws IOException {
+        spentBeforeCountsAfter(budget(0, 2_400), RunBudget.Kind.SCRIPT_TIME);
+    }
+
+    @Test
     void theWallTimeSpentInTheRunBeforeTheSnapshotCountsAfterTheRestore() throws IOException {
-        RunOptions options = budget(2_000, 0);
-        String json = afterThreeTicks(options);
-        assertTrue(SessionSnapshot.parse("spin@3", json).budget().wallUsedMillis() >= 1_400, json);
-        RunReport carried = restoredRun(json, options);
-        assertEquals(RunOutcome.FAILED, carried.outcome(), carried.reason());
-        assertEquals(RunBudget.Kind.WALL_TIME, carried.stoppedBy());
-        RunReport afresh = restoredRun(withNothingSpent(json), options);
-        assertEquals(RunOutcome.SUCCEEDED, afresh.outcome(), "two more ticks fit in a fresh budget: " + afresh.reason());
+        spentBeforeCountsAfter(budget(2_400, 0), RunBudget.Kind.WALL_TIME);
     }
 
     @Test
     void aPauseBetweenTwoCallsSpendsNoWallTime() throws Exception {
         long k = stepsToThreeTicks();
-        try (Session s = Session.open(spinner(), SPIN, budget(3_500, 0))) {
+        try (Session s = Session.open(spinner(), SPIN, budget(60_000, 0))) {
             assertTrue(s.runSteps((int) k).isEmpty());
-            Thread.sleep(2_000); // counted, this pause and the five ticks would pass 3.5 s
+            long before = s.snapshot().budget().wallUsedMillis();
+            assertTrue(before >= 1_400, "three ticks ran in the call: " + before);
+            Thread.sleep(1_000);
+            assertEquals(before, s.snapshot().budget().wallUsedMillis(), "the pause spent nothing");
+            long start = System.nanoTime();
             RunReport r = s.run();
+            long call = (System.nanoTime() - start) / 1_000_000;
             assertEquals(RunOutcome.SUCCEEDED, r.outcome(), r.reason());
+            long after = s.snapshot().budget().wallUsedMillis();
+            assertTrue(after - before <= call + 1 && after - before >= 900, "only the second call counted (ms, each figure rounded down): "
+                    + (after - before) + " of " + call);
         }
     }
 
