@@ -82,6 +82,10 @@ final class Watchdog implements AutoCloseable, WatchdogThread.Watched {
     /** Goes on from a snapshot: the run's scripts had run {@code totalNanos} (restoring counts in it, not on top). */
     void carryScriptTime(long totalNanos) {
         carriedScriptNanos = totalNanos - scriptNanos;
+        // A restored run may end before the first tick: say at once when what it carries already spends the budget.
+        if (spent == null && scriptLimitNanos > 0 && totalNanos >= scriptLimitNanos) {
+            spent = RunBudget.Kind.SCRIPT_TIME;
+        }
     }
 
     /** Which run budget is spent, or null. */
