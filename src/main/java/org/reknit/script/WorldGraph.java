@@ -379,7 +379,10 @@ final class WorldGraph {
             })()
             """;
 
-    private static final ObjectMapper JSON = new ObjectMapper();
+    /** Made on the first snapshot, not with the first runtime: a run that never writes one loads no Jackson. */
+    private static final class Json {
+        static final ObjectMapper MAPPER = new ObjectMapper();
+    }
     /** One Source each for the JVM: the shared engine parses them once, every new context reuses the parse. */
     private static final Source GRAPH = Source.newBuilder("js", SOURCE, "reknit-world-graph.js").internal(true).buildLiteral();
     private static final Source HOST = Source.newBuilder("js", HOST_CHECK, "reknit-world-host.js").internal(true).buildLiteral();
@@ -528,10 +531,10 @@ final class WorldGraph {
     private final class Writer {
         private static final String ORIGIN = "writing the world for a snapshot";
         private final Map<Value, Integer> ids = new HashMap<>();
-        private final ArrayNode objects = JSON.createArrayNode();
+        private final ArrayNode objects = Json.MAPPER.createArrayNode();
         private final ArrayDeque<Value> queue = new ArrayDeque<>();
         private final Map<Value, String> paths = new HashMap<>();
-        private final ObjectNode out = JSON.createObjectNode();
+        private final ObjectNode out = Json.MAPPER.createObjectNode();
 
         Writer(List<String> labels, List<Object> roots) {
             out.set("globals", resolved(call(ORIGIN, "inspectGlobals")));
@@ -564,7 +567,7 @@ final class WorldGraph {
             if (answer.isString()) throw new WorldNotKept(answer.asString());
             JsonNode tree;
             try {
-                tree = JSON.readTree(answer.getArrayElement(0).asString());
+                tree = Json.MAPPER.readTree(answer.getArrayElement(0).asString());
             } catch (JsonProcessingException e) {
                 throw new IllegalStateException("the world writer gave no JSON", e);
             }
@@ -596,7 +599,7 @@ final class WorldGraph {
             if (v.canExecute() && !knownPaths.containsKey(v) && !ids.containsKey(v)) {
                 Value member = call(ORIGIN, "builtinMember", v);
                 if (member.isNull()) throw new WorldNotKept(path + " is a function made after the init scripts ran");
-                return JSON.createObjectNode().put("$builtin", member.asString());
+                return Json.MAPPER.createObjectNode().put("$builtin", member.asString());
             }
             Integer id = ids.get(v);
             if (id == null) {
@@ -606,7 +609,7 @@ final class WorldGraph {
                 paths.put(v, path);
                 queue.add(v);
             }
-            return JSON.createObjectNode().put("$ref", id);
+            return Json.MAPPER.createObjectNode().put("$ref", id);
         }
     }
 
