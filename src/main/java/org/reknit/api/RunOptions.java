@@ -1,5 +1,6 @@
 package org.reknit.api;
 
+import java.io.OutputStream;
 import java.time.Duration;
 
 import org.reknit.engine.EngineOptions;
@@ -18,9 +19,11 @@ import org.reknit.scenario.RepairSettings;
  * @param engine              the engine's options
  * @param solveEveryCandidate whether repair asks the planner about every candidate
  * @param budget              the run's budget (never null: null given becomes the defaults)
+ * @param scriptOutput        where the session's scripts print ({@code print}, {@code console.log}); null for
+ *                            standard error, so that standard output stays the host's (a {@code --json} report)
  */
 public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSettings repairOverride,
-                         EngineOptions engine, boolean solveEveryCandidate, RunBudget budget) {
+                         EngineOptions engine, boolean solveEveryCandidate, RunBudget budget, OutputStream scriptOutput) {
     /**
      * Options as given; a null budget becomes the defaults ({@link RunBudget#defaults()}).
      *
@@ -30,9 +33,25 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @param engine              the engine's options
      * @param solveEveryCandidate whether repair asks the planner about every candidate
      * @param budget              the run's budget, null for the defaults
+     * @param scriptOutput        where scripts print, null for standard error
      */
     public RunOptions {
         budget = budget == null ? RunBudget.defaults() : budget;
+    }
+
+    /**
+     * Scripts printing to standard error.
+     *
+     * @param trustScripts        whether the model's scripts may use Java
+     * @param scriptTimeout       the time budget of one script call
+     * @param repairOverride      repair settings over the scenario's, or null
+     * @param engine              the engine's options
+     * @param solveEveryCandidate whether repair asks the planner about every candidate
+     * @param budget              the run's budget, null for the defaults
+     */
+    public RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSettings repairOverride,
+                      EngineOptions engine, boolean solveEveryCandidate, RunBudget budget) {
+        this(trustScripts, scriptTimeout, repairOverride, engine, solveEveryCandidate, budget, null);
     }
 
     /**
@@ -61,7 +80,7 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @return these options with that trust
      */
     public RunOptions withTrust(boolean trust) {
-        return new RunOptions(trust, scriptTimeout, repairOverride, engine, solveEveryCandidate, budget);
+        return new RunOptions(trust, scriptTimeout, repairOverride, engine, solveEveryCandidate, budget, scriptOutput);
     }
 
     /**
@@ -71,7 +90,7 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @return these options with those settings
      */
     public RunOptions withRepair(RepairSettings settings) {
-        return new RunOptions(trustScripts, scriptTimeout, settings, engine, solveEveryCandidate, budget);
+        return new RunOptions(trustScripts, scriptTimeout, settings, engine, solveEveryCandidate, budget, scriptOutput);
     }
 
     /**
@@ -82,7 +101,7 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @return these options with that mode
      */
     public RunOptions withSolveEveryCandidate(boolean on) {
-        return new RunOptions(trustScripts, scriptTimeout, repairOverride, engine, on, budget);
+        return new RunOptions(trustScripts, scriptTimeout, repairOverride, engine, on, budget, scriptOutput);
     }
 
     /**
@@ -92,7 +111,7 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @return these options with that budget
      */
     public RunOptions withScriptTimeout(Duration timeout) {
-        return new RunOptions(trustScripts, timeout, repairOverride, engine, solveEveryCandidate, budget);
+        return new RunOptions(trustScripts, timeout, repairOverride, engine, solveEveryCandidate, budget, scriptOutput);
     }
 
     /**
@@ -102,6 +121,18 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @return these options with that budget
      */
     public RunOptions withBudget(RunBudget runBudget) {
-        return new RunOptions(trustScripts, scriptTimeout, repairOverride, engine, solveEveryCandidate, runBudget);
+        return new RunOptions(trustScripts, scriptTimeout, repairOverride, engine, solveEveryCandidate, runBudget, scriptOutput);
+    }
+
+    /**
+     * These options with another place for what the session's scripts print. JavaScript's {@code print} and
+     * {@code console.log} go there, per session; Java's {@code System.out} under trusted scripts is the JVM's own
+     * stream, shared by every session of the JVM (the command line swaps it for the run's duration).
+     *
+     * @param out where scripts print; null for standard error
+     * @return these options with that output
+     */
+    public RunOptions withScriptOutput(OutputStream out) {
+        return new RunOptions(trustScripts, scriptTimeout, repairOverride, engine, solveEveryCandidate, budget, out);
     }
 }

@@ -74,8 +74,9 @@ public final class Session implements AutoCloseable {
         this.scenario = scenario;
         this.asRun = options.repairOverride() == null ? scenario : scenario.withRepair(options.repairOverride());
         this.budget = options.budget();
-        this.runtime = new GraalScriptRuntime(new ScriptPolicy(trusted(scenario, options), options.scriptTimeout(),
-                options.budget()));
+        ScriptPolicy policy = new ScriptPolicy(trusted(scenario, options), options.scriptTimeout(), options.budget());
+        this.runtime = options.scriptOutput() == null ? new GraalScriptRuntime(policy)
+                : new GraalScriptRuntime(policy, options.scriptOutput());
         this.report = new ReportBuilder(events);
         try {
             this.engine = new Engine(models.modelSet(), runtime, events, options.engine());
