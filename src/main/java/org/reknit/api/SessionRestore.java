@@ -36,7 +36,8 @@ final class SessionRestore {
         try {
             return new SessionSnapshot(SessionSnapshot.FORMAT, SessionSnapshot.VERSION, digests, scenario, state,
                     runtime.saveWorld(labels, values), repairer.progress(), eventsRemaining, turnsTaken, stepsTaken,
-                    report.executed, report.scriptErrors, breakdowns, SessionSnapshot.Budget.of(budget, runtime.budgetUsed()));
+                    report.executed, report.scriptErrors, breakdowns, SessionSnapshot.Budget.of(budget, runtime.budgetUsed(),
+                    runtime.policy().timeout()));
         } catch (WorldNotKept e) {
             throw new SnapshotException("the session cannot be snapshot: " + e.getMessage()
                     + " (a snapshot keeps data, the init scripts' objects and functions, and built-ins; docs/SESSIONS.md)");

@@ -81,8 +81,23 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
      * @param scriptLimitMillis the script-time budget
      * @param wallUsedMillis    wall time spent inside the run's calls
      * @param scriptUsedMillis  time scripts ran
+     * @param scriptCallMillis  the time bound of one script call the run had; null in a snapshot written before it was
+     *                          kept (a resumed run then has the default)
      */
-    public record Budget(long wallLimitMillis, long scriptLimitMillis, long wallUsedMillis, long scriptUsedMillis) {
+    public record Budget(long wallLimitMillis, long scriptLimitMillis, long wallUsedMillis, long scriptUsedMillis,
+                         Long scriptCallMillis) {
+        /**
+         * A budget without the bound of one call (the default then applies).
+         *
+         * @param wallLimitMillis   the wall-time budget
+         * @param scriptLimitMillis the script-time budget
+         * @param wallUsedMillis    wall time spent inside the run's calls
+         * @param scriptUsedMillis  time scripts ran
+         */
+        public Budget(long wallLimitMillis, long scriptLimitMillis, long wallUsedMillis, long scriptUsedMillis) {
+            this(wallLimitMillis, scriptLimitMillis, wallUsedMillis, scriptUsedMillis, null);
+        }
+
         /**
          * A budget and what was spent of it.
          *
@@ -92,6 +107,19 @@ public record SessionSnapshot(String format, int version, List<ModelDigest> mode
          */
         public static Budget of(RunBudget limits, RunBudget.Used used) {
             return new Budget(limits.wall().toMillis(), limits.scripts().toMillis(), used.wallMillis(), used.scriptMillis());
+        }
+
+        /**
+         * A budget, what was spent of it, and the bound of one script call.
+         *
+         * @param limits  the run's budget
+         * @param used    what it spent
+         * @param perCall the time bound of one script call, null or zero for none
+         * @return the three together
+         */
+        public static Budget of(RunBudget limits, RunBudget.Used used, java.time.Duration perCall) {
+            Long call = perCall == null || perCall.isZero() || perCall.isNegative() ? null : perCall.toMillis();
+            return new Budget(limits.wall().toMillis(), limits.scripts().toMillis(), used.wallMillis(), used.scriptMillis(), call);
         }
 
         /** {@return the limits, as the options of a resumed run take them} */

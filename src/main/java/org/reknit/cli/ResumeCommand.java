@@ -93,8 +93,7 @@ public final class ResumeCommand implements Callable<Integer> {
             DiagnosticPrinter.printText(loaded.diagnostics(), err);
             return ExitCodes.BAD_INPUT;
         }
-        // The budget of the run that was saved, and what it spent of it, go on (docs/SESSIONS.md).
-        RunOptions options = RunOptions.defaults().withTrust(trustScripts).withBudget(snapshot.budget().limits());
+        RunOptions options = optionsOf(snapshot, trustScripts);
         try (ScriptOutputRedirect scripts = ScriptOutputRedirect.to(scriptOutput);
              Session session = Session.restore(loaded, snapshot, options)) {
             if (!json) session.subscribe(new TextTrace(out, verbose, session::tree));
@@ -111,5 +110,12 @@ public final class ResumeCommand implements Callable<Integer> {
             err.println("reknit resume: cannot write the scripts' output to " + scriptOutput + ": " + e.getMessage());
             return ExitCodes.BAD_INPUT;
         }
+    }
+
+    /** The budget of the run that was saved, what it spent of it, and its bound of one script call go on (docs/SESSIONS.md). */
+    static RunOptions optionsOf(SessionSnapshot snapshot, boolean trust) {
+        RunOptions options = RunOptions.defaults().withTrust(trust).withBudget(snapshot.budget().limits());
+        Long perCall = snapshot.budget().scriptCallMillis();
+        return perCall == null ? options : options.withScriptTimeout(java.time.Duration.ofMillis(perCall));
     }
 }

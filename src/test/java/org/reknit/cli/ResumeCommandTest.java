@@ -63,6 +63,25 @@ class ResumeCommandTest {
     }
 
     @Test
+    void resumeKeepsTheSavedRunsBoundOfOneScriptCall(@TempDir Path dir) throws Exception {
+        Path file = dir.resolve("s.json");
+        Run saved = ValidateCommandTest.reknit("run", DOOR, "--scenario", NESTED, "--script-timeout-ms", "4321",
+                "--save-at", "3", file.toString());
+        assertEquals(0, saved.exit(), saved.err());
+        String text = Files.readString(file);
+        assertEquals(4321, JSON.readTree(text).get("budget").get("scriptCallMillis").asLong(), text);
+        org.reknit.api.SessionSnapshot snapshot = org.reknit.api.SessionSnapshot.parse("s.json", text);
+        assertEquals(java.time.Duration.ofMillis(4321), ResumeCommand.optionsOf(snapshot, false).scriptTimeout());
+        // A snapshot written before the bound was kept resumes with the default bound.
+        String older = text.replaceAll(",\\s*\"scriptCallMillis\" : \\d+", "");
+        assertFalse(older.contains("scriptCallMillis"), older);
+        assertEquals(org.reknit.api.RunOptions.defaults().scriptTimeout(),
+                ResumeCommand.optionsOf(org.reknit.api.SessionSnapshot.parse("older.json", older), false).scriptTimeout());
+        Run resumed = ValidateCommandTest.reknit("resume", file.toString());
+        assertEquals(0, resumed.exit(), resumed.err());
+    }
+
+    @Test
     void theTextTraceSaysWhereTheSnapshotIsAndResumeEndsAsRunDoes(@TempDir Path dir) {
         Path file = dir.resolve("door.snapshot.json");
         Run saved = ValidateCommandTest.reknit("run", DOOR, "--scenario", "models/door.scenario.json", "--save-at", "3", file.toString());
