@@ -22,16 +22,12 @@ import org.reknit.assist.JournalEntry;
 import org.reknit.assist.ModelWriting;
 import org.reknit.assist.ScenarioFiles;
 import org.reknit.model.load.LoadResult;
-import org.reknit.script.GraalScriptRuntime;
-import org.reknit.script.ScriptPolicy;
-import org.reknit.script.ScriptRuntime;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
-import org.reknit.api.ModelValidation;
 
 /** {@code reknit assist}: the modelling assistant (coverage, twins, consistency, effects, breakdown history). */
 @Command(name = "assist", mixinStandardHelpOptions = true,
@@ -69,14 +65,8 @@ public final class AssistCommand implements Callable<Integer> {
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        LoadResult loaded;
-        try (ScriptRuntime checker = new GraalScriptRuntime(ScriptPolicy.sandboxed())) {
-            loaded = ModelValidation.validate(models, checker);
-        }
-        if (!loaded.ok()) {
-            DiagnosticPrinter.printText(loaded.diagnostics(), err);
-            return ExitCodes.BAD_INPUT;
-        }
+        LoadResult loaded = CheckedModels.loadOrReport(models, err);
+        if (loaded == null) return ExitCodes.BAD_INPUT;
         List<Scenario> runs = new ArrayList<>();
         try {
             for (Path p : scenarios.isEmpty() ? besideModels() : scenarios) runs.add(ScenarioParser.parse(p));

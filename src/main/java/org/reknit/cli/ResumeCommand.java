@@ -7,16 +7,12 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 
-import org.reknit.api.ModelValidation;
 import org.reknit.api.RunOptions;
 import org.reknit.api.RunReport;
 import org.reknit.api.RunSetupException;
 import org.reknit.api.Session;
 import org.reknit.api.SessionSnapshot;
 import org.reknit.model.load.LoadResult;
-import org.reknit.script.GraalScriptRuntime;
-import org.reknit.script.ScriptPolicy;
-import org.reknit.script.ScriptRuntime;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -85,14 +81,8 @@ public final class ResumeCommand implements Callable<Integer> {
                 return ExitCodes.BAD_INPUT;
             }
         }
-        LoadResult loaded;
-        try (ScriptRuntime checker = new GraalScriptRuntime(ScriptPolicy.sandboxed())) {
-            loaded = ModelValidation.validate(files, checker);
-        }
-        if (!loaded.ok()) {
-            DiagnosticPrinter.printText(loaded.diagnostics(), err);
-            return ExitCodes.BAD_INPUT;
-        }
+        LoadResult loaded = CheckedModels.loadOrReport(files, err);
+        if (loaded == null) return ExitCodes.BAD_INPUT;
         RunOptions options = optionsOf(snapshot, trustScripts);
         try (ScriptOutputRedirect scripts = ScriptOutputRedirect.to(scriptOutput);
              Session session = Session.restore(loaded, snapshot, options)) {
