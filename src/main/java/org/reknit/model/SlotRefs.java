@@ -34,7 +34,8 @@ final class SlotRefs {
 
     /** The slot names a script mentions as {@code $this.slot}, each once, in order of first mention. */
     static List<String> thisSlots(String script) {
-        if (script == null) return List.of();
+        // most conditions name no slot of their own: no matcher for them (every condition of every load comes here)
+        if (script == null || !script.contains("$this.")) return List.of();
         Set<String> found = new LinkedHashSet<>();
         Matcher m = THIS_SLOT.matcher(script);
         while (m.find()) found.add(m.group(1));

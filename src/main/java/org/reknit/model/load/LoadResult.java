@@ -22,7 +22,8 @@ public record LoadResult(List<TaskModel> models, List<Diagnostic> diagnostics, M
     public LoadResult {
         models = List.copyOf(models);
         diagnostics = List.copyOf(diagnostics);
-        digests = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(digests));
+        // the loader's own are read-only already, and copying them would hash every document now
+        digests = digests instanceof DocumentDigests ? digests : java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(digests));
     }
 
     /** Without digests (models not read by {@link ModelLoader}). */

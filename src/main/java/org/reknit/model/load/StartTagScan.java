@@ -69,13 +69,13 @@ final class StartTagScan {
                 return true;
             }
             int nameStart = i;
-            while (i < text.length() && !isSpace(text.charAt(i)) && "=>/".indexOf(text.charAt(i)) < 0) i++;
-            String name = text.substring(nameStart, Math.min(i, nameStart + MAX_ATTRIBUTE_NAME));
+            while (i < text.length() && !endsName(text.charAt(i))) i++;
+            int nameEnd = i;
             if (++attributes > limits.maxAttributes()) {
                 throw new FatalModelProblem(at(tag), "an element has more than " + limits.maxAttributes()
                         + " attributes (LoaderLimits.maxAttributes); the file is not read further");
             }
-            if (name.equals("xmlns") || name.startsWith("xmlns:")) {
+            if (declaresNamespace(nameStart, nameEnd)) {
                 if (++declarations > limits.maxNamespaceDeclarations()) {
                     throw new FatalModelProblem(at(nameStart), "the file declares more than " + limits.maxNamespaceDeclarations()
                             + " XML namespaces (LoaderLimits.maxNamespaceDeclarations); the file is not read further");
@@ -88,9 +88,22 @@ final class StartTagScan {
             if (i >= text.length() || (text.charAt(i) != '"' && text.charAt(i) != '\'')) return false;
             int close = text.indexOf(text.charAt(i), i + 1);
             if (close < 0) return false;
-            if (NAME_ATTRIBUTES.contains(name)) checkNameLengths(name, i + 1, close);
+            // a value no longer than a name cannot hold a name too long: most values, and no attribute name to look up
+            if (close - (i + 1) > limits.maxNameLength()) {
+                String name = text.substring(nameStart, Math.min(nameEnd, nameStart + MAX_ATTRIBUTE_NAME));
+                if (NAME_ATTRIBUTES.contains(name)) checkNameLengths(name, i + 1, close);
+            }
             i = close + 1;
         }
+    }
+
+    /** {@code xmlns} or {@code xmlns:prefix}, read in place (no string made for each attribute). */
+    private boolean declaresNamespace(int nameStart, int nameEnd) {
+        return text.startsWith("xmlns", nameStart) && (nameEnd - nameStart == 5 || text.charAt(nameStart + 5) == ':');
+    }
+
+    private static boolean endsName(char c) {
+        return isSpace(c) || c == '=' || c == '>' || c == '/';
     }
 
     /** Each name in the value (some attributes hold a list) must fit {@link LoaderLimits#maxNameLength()}. */
