@@ -37,13 +37,17 @@ final class StartTagScan {
 
     private void run() throws FatalModelProblem {
         while ((i = text.indexOf('<', i)) >= 0) {
-            if (skipPast("<!--", "-->") || skipPast("<![CDATA[", "]]>") || skipPast("<?", "?>")) continue;
-            if (text.startsWith("</", i) || text.startsWith("<!", i)) {
-                i += 2;
-                continue;
+            // the character after '<' tells the kinds apart: most are start tags, tried for no other kind first
+            switch (i + 1 < text.length() ? text.charAt(i + 1) : '\0') {
+                case '!' -> {
+                    if (!skipPast("<!--", "-->") && !skipPast("<![CDATA[", "]]>")) i += 2;
+                }
+                case '?' -> skipPast("<?", "?>");
+                case '/' -> i += 2;
+                default -> {
+                    if (!startTag(i)) return;
+                }
             }
-            int tag = i;
-            if (!startTag(tag)) return;
         }
     }
 
@@ -58,7 +62,7 @@ final class StartTagScan {
     /** Reads one start tag's attributes; false when the tag is not well-formed (the parser will say how). */
     private boolean startTag(int tag) throws FatalModelProblem {
         i++;
-        while (i < text.length() && !isSpace(text.charAt(i)) && text.charAt(i) != '>' && text.charAt(i) != '/') i++;
+        while (i < text.length() && !endsTagName(text.charAt(i))) i++;
         int attributes = 0;
         while (true) {
             skipSpace();
@@ -102,8 +106,12 @@ final class StartTagScan {
         return text.startsWith("xmlns", nameStart) && (nameEnd - nameStart == 5 || text.charAt(nameStart + 5) == ':');
     }
 
+    private static boolean endsTagName(char c) {
+        return isSpace(c) || c == '>' || c == '/';
+    }
+
     private static boolean endsName(char c) {
-        return isSpace(c) || c == '=' || c == '>' || c == '/';
+        return endsTagName(c) || c == '=';
     }
 
     /** Each name in the value (some attributes hold a list) must fit {@link LoaderLimits#maxNameLength()}. */
