@@ -54,7 +54,7 @@ final class DocumentReader {
     TaskModel read(String text, Map<String, String> properties, SchemaFeed schema) {
         try {
             StartTagScan.check(text, file, limits);
-            XMLStreamReader reader = FACTORY.get().createXMLStreamReader(new StringReader(text));
+            XMLStreamReader reader = factory().createXMLStreamReader(new StringReader(text));
             in = new XmlCursor(reader, file, limits, schema);
             in.toRoot();
             ns = reader.getNamespaceURI();
@@ -82,15 +82,15 @@ final class DocumentReader {
     }
 
     private static final String JDK_MAX_ELEMENT_DEPTH = "jdk.xml.maxElementDepth";
-    /**
-     * One factory per thread, made once: {@link XMLInputFactory#newFactory()} looks for an implementation in
-     * every jar of the class path each time (25 us a load when warm, 150-500 us while the JVM warms up, a tenth
-     * of loading a small model), and a factory is not documented as safe to share between threads.
-     */
-    private static final ThreadLocal<XMLInputFactory> FACTORY = ThreadLocal.withInitial(DocumentReader::factory);
 
+    /**
+     * The JDK's own parser, which the limits, the depth property and XmlMessages are written for. Named
+     * directly: {@link XMLInputFactory#newFactory()} would search every jar of the class path for another one
+     * at each load (none is there; the search cost 25 us a load warm, 150-500 us while the JVM warms up, a
+     * tenth of loading a small model).
+     */
     private static XMLInputFactory factory() {
-        XMLInputFactory f = XMLInputFactory.newFactory();
+        XMLInputFactory f = XMLInputFactory.newDefaultFactory();
         f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
         f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
         f.setProperty(XMLInputFactory.IS_NAMESPACE_AWARE, true);
