@@ -21,9 +21,12 @@ import org.reknit.scenario.RepairSettings;
  * @param budget              the run's budget (never null: null given becomes the defaults)
  * @param scriptOutput        where the session's scripts print ({@code print}, {@code console.log}); null for
  *                            standard error, so that standard output stays the host's (a {@code --json} report)
+ * @param snapshots           whether the session can be snapshot ({@link Session#snapshot()}); off by default, because
+ *                            it costs every session open (docs/SESSIONS.md, "What a snapshot costs")
  */
 public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSettings repairOverride,
-                         EngineOptions engine, boolean solveEveryCandidate, RunBudget budget, OutputStream scriptOutput) {
+                         EngineOptions engine, boolean solveEveryCandidate, RunBudget budget, OutputStream scriptOutput,
+                         boolean snapshots) {
     /**
      * Options as given; a null budget becomes the defaults ({@link RunBudget#defaults()}).
      *
@@ -34,9 +37,26 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @param solveEveryCandidate whether repair asks the planner about every candidate
      * @param budget              the run's budget, null for the defaults
      * @param scriptOutput        where scripts print, null for standard error
+     * @param snapshots           whether the session can be snapshot
      */
     public RunOptions {
         budget = budget == null ? RunBudget.defaults() : budget;
+    }
+
+    /**
+     * Without snapshots.
+     *
+     * @param trustScripts        whether the model's scripts may use Java
+     * @param scriptTimeout       the time budget of one script call
+     * @param repairOverride      repair settings over the scenario's, or null
+     * @param engine              the engine's options
+     * @param solveEveryCandidate whether repair asks the planner about every candidate
+     * @param budget              the run's budget, null for the defaults
+     * @param scriptOutput        where scripts print, null for standard error
+     */
+    public RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSettings repairOverride,
+                      EngineOptions engine, boolean solveEveryCandidate, RunBudget budget, OutputStream scriptOutput) {
+        this(trustScripts, scriptTimeout, repairOverride, engine, solveEveryCandidate, budget, scriptOutput, false);
     }
 
     /**
@@ -80,7 +100,7 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @return these options with that trust
      */
     public RunOptions withTrust(boolean trust) {
-        return new RunOptions(trust, scriptTimeout, repairOverride, engine, solveEveryCandidate, budget, scriptOutput);
+        return new RunOptions(trust, scriptTimeout, repairOverride, engine, solveEveryCandidate, budget, scriptOutput, snapshots);
     }
 
     /**
@@ -90,7 +110,7 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @return these options with those settings
      */
     public RunOptions withRepair(RepairSettings settings) {
-        return new RunOptions(trustScripts, scriptTimeout, settings, engine, solveEveryCandidate, budget, scriptOutput);
+        return new RunOptions(trustScripts, scriptTimeout, settings, engine, solveEveryCandidate, budget, scriptOutput, snapshots);
     }
 
     /**
@@ -101,7 +121,7 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @return these options with that mode
      */
     public RunOptions withSolveEveryCandidate(boolean on) {
-        return new RunOptions(trustScripts, scriptTimeout, repairOverride, engine, on, budget, scriptOutput);
+        return new RunOptions(trustScripts, scriptTimeout, repairOverride, engine, on, budget, scriptOutput, snapshots);
     }
 
     /**
@@ -111,7 +131,7 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @return these options with that budget
      */
     public RunOptions withScriptTimeout(Duration timeout) {
-        return new RunOptions(trustScripts, timeout, repairOverride, engine, solveEveryCandidate, budget, scriptOutput);
+        return new RunOptions(trustScripts, timeout, repairOverride, engine, solveEveryCandidate, budget, scriptOutput, snapshots);
     }
 
     /**
@@ -121,7 +141,7 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @return these options with that budget
      */
     public RunOptions withBudget(RunBudget runBudget) {
-        return new RunOptions(trustScripts, scriptTimeout, repairOverride, engine, solveEveryCandidate, runBudget, scriptOutput);
+        return new RunOptions(trustScripts, scriptTimeout, repairOverride, engine, solveEveryCandidate, runBudget, scriptOutput, snapshots);
     }
 
     /**
@@ -133,6 +153,20 @@ public record RunOptions(boolean trustScripts, Duration scriptTimeout, RepairSet
      * @return these options with that output
      */
     public RunOptions withScriptOutput(OutputStream out) {
-        return new RunOptions(trustScripts, scriptTimeout, repairOverride, engine, solveEveryCandidate, budget, out);
+        return new RunOptions(trustScripts, scriptTimeout, repairOverride, engine, solveEveryCandidate, budget, out, snapshots);
+    }
+
+    /**
+     * These options with or without snapshots. With them, the session can be written to a file and restored
+     * ({@link Session#snapshot()}); each session open then costs more: the script runtime captures the built-ins
+     * before the first model script and walks the world the init scripts made (docs/SESSIONS.md, "What a snapshot
+     * costs"). {@link Session#restore} has them on whatever these say, so that the restored session can be
+     * snapshot again.
+     *
+     * @param on whether the session can be snapshot
+     * @return these options with that setting
+     */
+    public RunOptions withSnapshots(boolean on) {
+        return new RunOptions(trustScripts, scriptTimeout, repairOverride, engine, solveEveryCandidate, budget, scriptOutput, on);
     }
 }

@@ -74,7 +74,9 @@ public final class Session implements AutoCloseable {
         this.scenario = scenario;
         this.asRun = options.repairOverride() == null ? scenario : scenario.withRepair(options.repairOverride());
         this.budget = options.budget();
-        ScriptPolicy policy = new ScriptPolicy(trusted(scenario, options), options.scriptTimeout(), options.budget());
+        // A restored session can be snapshot again, whatever the options say.
+        ScriptPolicy policy = new ScriptPolicy(trusted(scenario, options), options.scriptTimeout(), options.budget(),
+                options.snapshots() || from != null);
         this.runtime = options.scriptOutput() == null ? new GraalScriptRuntime(policy)
                 : new GraalScriptRuntime(policy, options.scriptOutput());
         this.report = new ReportBuilder(events);
@@ -179,8 +181,13 @@ public final class Session implements AutoCloseable {
      * @return the snapshot; write it with {@link SessionSnapshot#write}
      * @throws SnapshotException naming the path to a value a snapshot cannot keep (a function made at run time, a
      *                           getter, a Java object under trust, ...)
+     * @throws IllegalStateException when the session was opened without {@link RunOptions#withSnapshots snapshots}
      */
     public SessionSnapshot snapshot() {
+        if (!runtime.keepsWorld()) {
+            throw new IllegalStateException("this session was opened without snapshots: open it with "
+                    + "RunOptions.withSnapshots(true) to snapshot it (docs/SESSIONS.md)");
+        }
         boolean entered = runtime.confinement().enter();
         try {
             return SessionRestore.snapshot(models, asRun, engine, runtime, repairer, hooks.remaining(), turns.taken(),

@@ -42,7 +42,8 @@ final class ConsoleLanguage {
 
     ConsoleLanguage(PrintStream out, InteractionOptions options, Path base) {
         this.out = out;
-        this.options = options;
+        // The console offers `save` at every turn.
+        this.options = options.withSnapshots(true);
         this.base = base;
         this.interaction = open(new LoadResult(List.of(), List.of(), new org.reknit.model.ModelSet(List.of())));
     }

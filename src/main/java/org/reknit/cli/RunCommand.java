@@ -179,8 +179,8 @@ public final class RunCommand implements Callable<Integer> {
         RunOptions options;
         SaveAt save;
         try {
-            options = options(scenario);
             save = SaveAt.of(saveAt);
+            options = options(scenario).withSnapshots(save != null);
         } catch (IllegalArgumentException e) {
             err.println("reknit run: " + e.getMessage());
             return ExitCodes.BAD_INPUT;

@@ -64,8 +64,10 @@ public final class Interaction implements AutoCloseable {
         this.loaded = loaded;
         this.options = options;
         OutputStream scriptOut = options.scriptOutput() == null ? System.out : options.scriptOutput();
+        // A restored interaction can be snapshot again, whatever the options say.
         this.runtime = new GraalScriptRuntime(new ScriptPolicy(options.trustScripts(),
-                options.scriptTimeout() == null ? ScriptPolicy.DEFAULT_TIMEOUT : options.scriptTimeout()), scriptOut);
+                options.scriptTimeout() == null ? ScriptPolicy.DEFAULT_TIMEOUT : options.scriptTimeout())
+                .withSnapshots(options.snapshots() || from != null), scriptOut);
         try {
             this.engine = new Engine(models, runtime, events, EngineOptions.defaults());
             for (Script s : engine.initScripts()) runtime.runGlobal(s.text(), s.location() + ": init script");
@@ -150,8 +152,14 @@ public final class Interaction implements AutoCloseable {
      * @return the snapshot; write it with {@link InteractionSnapshot#write}
      * @throws InteractionException naming the path to a value a snapshot cannot keep (a function made after the
      *                              init scripts, a getter, a Java object under trust, ...), or a model not read from a file
+     * @throws IllegalStateException when the interaction was opened without
+     *                               {@link InteractionOptions#withSnapshots snapshots}
      */
     public InteractionSnapshot snapshot() {
+        if (!runtime.keepsWorld()) {
+            throw new IllegalStateException("this interaction was opened without snapshots: open it with "
+                    + "InteractionOptions.withSnapshots(true) to snapshot it (docs/SESSIONS.md)");
+        }
         List<org.reknit.model.load.ModelDigest> digests;
         try {
             digests = ModelDigest.of(loaded);

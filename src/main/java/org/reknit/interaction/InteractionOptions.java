@@ -15,8 +15,11 @@ import org.reknit.repair.RepairOptions;
  * @param scriptTimeout the time bound of one script call, null for the default
  * @param scriptOutput  where scripts print, null for standard output
  * @param repair        repair switched on or off, and its bounds
+ * @param snapshots     whether the interaction can be snapshot ({@link Interaction#snapshot()}); off by default, as
+ *                      it costs every open (docs/SESSIONS.md, "What a snapshot costs")
  */
-public record InteractionOptions(boolean trustScripts, Duration scriptTimeout, OutputStream scriptOutput, RepairOptions repair) {
+public record InteractionOptions(boolean trustScripts, Duration scriptTimeout, OutputStream scriptOutput, RepairOptions repair,
+                                 boolean snapshots) {
     /**
      * Scripts as given, repair with its defaults.
      *
@@ -35,9 +38,22 @@ public record InteractionOptions(boolean trustScripts, Duration scriptTimeout, O
      * @param scriptTimeout the time bound of one script call, null for the default
      * @param scriptOutput  where scripts print, null for standard output
      * @param repair        repair switched on or off, and its bounds; null for the defaults
+     * @param snapshots     whether the interaction can be snapshot
      */
     public InteractionOptions {
         if (repair == null) repair = RepairOptions.defaults();
+    }
+
+    /**
+     * Without snapshots.
+     *
+     * @param trustScripts  true lets scripts use Java; false keeps them sandboxed
+     * @param scriptTimeout the time bound of one script call, null for the default
+     * @param scriptOutput  where scripts print, null for standard output
+     * @param repair        repair switched on or off, and its bounds; null for the defaults
+     */
+    public InteractionOptions(boolean trustScripts, Duration scriptTimeout, OutputStream scriptOutput, RepairOptions repair) {
+        this(trustScripts, scriptTimeout, scriptOutput, repair, false);
     }
 
     /** {@return sandboxed scripts, the default time bound, output to standard output} */
@@ -52,7 +68,7 @@ public record InteractionOptions(boolean trustScripts, Duration scriptTimeout, O
      * @param out where scripts print
      * @return these options with that output
      */
-    public InteractionOptions withScriptOutput(OutputStream out) { return new InteractionOptions(trustScripts, scriptTimeout, out, repair); }
+    public InteractionOptions withScriptOutput(OutputStream out) { return new InteractionOptions(trustScripts, scriptTimeout, out, repair, snapshots); }
 
     /**
      * These options with other repair settings.
@@ -60,5 +76,14 @@ public record InteractionOptions(boolean trustScripts, Duration scriptTimeout, O
      * @param options how breakdowns are repaired (on or off, maxRepairs, maxNesting, the planner's bounds)
      * @return these options with that repair
      */
-    public InteractionOptions withRepair(RepairOptions options) { return new InteractionOptions(trustScripts, scriptTimeout, scriptOutput, options); }
+    public InteractionOptions withRepair(RepairOptions options) { return new InteractionOptions(trustScripts, scriptTimeout, scriptOutput, options, snapshots); }
+
+    /**
+     * These options with or without snapshots ({@link Interaction#snapshot()}); {@link Interaction#restore} has
+     * them on whatever these say.
+     *
+     * @param on whether the interaction can be snapshot
+     * @return these options with that setting
+     */
+    public InteractionOptions withSnapshots(boolean on) { return new InteractionOptions(trustScripts, scriptTimeout, scriptOutput, repair, on); }
 }

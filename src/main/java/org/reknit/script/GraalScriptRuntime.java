@@ -26,6 +26,7 @@ public final class GraalScriptRuntime implements ScriptRuntime {
     private final ScriptCompiler compiler;
     private final TimedExecutor executor;
     private final ValueBridge values;
+    /** Null unless the policy asks for snapshots ({@link ScriptPolicy#snapshots()}). */
     private final WorldGraph world;
 
     /** Script output ({@code print}, {@code console.log}) goes to standard error, keeping stdout for reports. */
@@ -54,7 +55,7 @@ public final class GraalScriptRuntime implements ScriptRuntime {
         this.executor = new TimedExecutor(context, failures, watchdog);
         this.values = new ValueBridge(context, helpers, executor);
         try {
-            this.world = new WorldGraph(context, executor, policy.trusted());
+            this.world = policy.snapshots() ? new WorldGraph(context, executor, policy.trusted()) : null;
         } catch (RuntimeException e) {
             context.close(true);
             throw e;
@@ -194,7 +195,7 @@ public final class GraalScriptRuntime implements ScriptRuntime {
         ScriptNesting.tooDeep(program).ifPresent(message -> {
             throw new ScriptFailure(ScriptFailure.Reason.SYNTAX, origin, message);
         });
-        world.noted(program, origin);
+        if (world != null) world.noted(program, origin);
         executor.timed(origin, ScriptCompiler.lineCount(program), executor.eval, null,
                 Source.newBuilder("js", program, origin).buildLiteral(), null);
     }
@@ -300,10 +301,22 @@ public final class GraalScriptRuntime implements ScriptRuntime {
     /**
      * Notes the objects and functions the init scripts made, by the path at which they are found from the
      * globals: call it once, right after the init scripts, in the run that will be snapshot and in the one that
-     * restores it ({@link #saveWorld}, {@link #loadWorld}).
+     * restores it ({@link #saveWorld}, {@link #loadWorld}). Nothing without snapshots.
      */
     public void rememberInitWorld() {
-        world.rememberInitWorld();
+        if (world != null) world.rememberInitWorld();
+    }
+
+    /** {@return whether this runtime can write and read its world ({@link ScriptPolicy#snapshots()})} */
+    public boolean keepsWorld() {
+        return world != null;
+    }
+
+    private WorldGraph world() {
+        if (world == null) {
+            throw new IllegalStateException("this script runtime was made without snapshots (ScriptPolicy.withSnapshots(true))");
+        }
+        return world;
     }
 
     /**
@@ -315,7 +328,7 @@ public final class GraalScriptRuntime implements ScriptRuntime {
      * @throws WorldNotKept naming the path to a value that cannot be kept
      */
     public com.fasterxml.jackson.databind.JsonNode saveWorld(List<String> labels, List<Object> roots) {
-        return world.write(labels, roots);
+        return world().write(labels, roots);
     }
 
     /**
@@ -326,7 +339,7 @@ public final class GraalScriptRuntime implements ScriptRuntime {
      * @return the roots' values in this runtime
      */
     public List<Object> loadWorld(com.fasterxml.jackson.databind.JsonNode json) {
-        return world.read(json);
+        return world().read(json);
     }
 
     @Override

@@ -27,11 +27,11 @@ class SnapshotAcrossJvmsTest {
     void anotherJvmFinishesTheRunWithTheSameReport(@TempDir Path dir) throws Exception {
         Scenario scenario = ScenarioParser.parse(SCENARIO);
         String expected;
-        try (Session whole = Session.open(new ModelLoader().load(DOOR), scenario, RunOptions.defaults())) {
+        try (Session whole = Session.open(new ModelLoader().load(DOOR), scenario, RunOptions.defaults().withSnapshots(true))) {
             expected = SnapshotReplay.comparable(whole.run()).toString();
         }
         Path file = dir.resolve("door.snapshot.json");
-        try (Session first = Session.open(new ModelLoader().load(DOOR), scenario, RunOptions.defaults())) {
+        try (Session first = Session.open(new ModelLoader().load(DOOR), scenario, RunOptions.defaults().withSnapshots(true))) {
             assertTrue(first.runSteps(7).isEmpty());
             first.snapshot().write(file);
         }
@@ -48,7 +48,7 @@ class SnapshotAcrossJvmsTest {
     @Test
     void aChangedModelIsRefusedByName(@TempDir Path dir) throws IOException {
         SessionSnapshot snapshot;
-        try (Session first = Session.open(new ModelLoader().load(DOOR), ScenarioParser.parse(SCENARIO), RunOptions.defaults())) {
+        try (Session first = Session.open(new ModelLoader().load(DOOR), ScenarioParser.parse(SCENARIO), RunOptions.defaults().withSnapshots(true))) {
             first.runSteps(3);
             snapshot = first.snapshot();
         }
@@ -89,7 +89,7 @@ class SnapshotAcrossJvmsTest {
                 { "goal": "Transport", "inputs": { "item": "world.box", "door": "world.door1" },
                   "events": [ { "label": "hook", "atStep": 1, "script": "world.door1.onOpen = function () {};" } ] }
                 """);
-        try (Session s = Session.open(loaded, scenario, RunOptions.defaults())) {
+        try (Session s = Session.open(loaded, scenario, RunOptions.defaults().withSnapshots(true))) {
             s.runSteps(4);
             SnapshotException e = assertThrows(SnapshotException.class, s::snapshot);
             assertEquals("the session cannot be snapshot: world.door1.onOpen is a function made after the init scripts ran"

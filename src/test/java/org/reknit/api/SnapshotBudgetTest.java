@@ -55,12 +55,12 @@ class SnapshotBudgetTest {
     }
 
     private static RunOptions budget(long wallMillis, long scriptMillis) {
-        return RunOptions.defaults().withBudget(new RunBudget(Duration.ofMillis(wallMillis), Duration.ofMillis(scriptMillis)));
+        return RunOptions.defaults().withSnapshots(true).withBudget(new RunBudget(Duration.ofMillis(wallMillis), Duration.ofMillis(scriptMillis)));
     }
 
     /** The engine steps after which three of the five primitives ran, found without a budget. */
     private long stepsToThreeTicks() throws IOException {
-        try (Session s = Session.open(spinner(), SPIN, RunOptions.defaults())) {
+        try (Session s = Session.open(spinner(), SPIN, RunOptions.defaults().withSnapshots(true))) {
             while (s.snapshot().executed().size() < 3) assertTrue(s.runSteps(1).isEmpty(), "the run goes on");
             return s.stepsTaken();
         }
@@ -69,7 +69,7 @@ class SnapshotBudgetTest {
     /** Three of the five primitives run (1.5 s of the budget spent), then the snapshot's JSON. */
     private String afterThreeTicks(RunOptions options) throws IOException {
         long k = stepsToThreeTicks();
-        try (Session s = Session.open(spinner(), SPIN, options)) {
+        try (Session s = Session.open(spinner(), SPIN, options.withSnapshots(true))) {
             assertTrue(s.runSteps((int) k).isEmpty(), "the run goes on");
             return s.snapshot().toJson();
         }

@@ -66,7 +66,7 @@ public final class SnapshotReplay {
         }
         for (int k = 0; k < steps; k += every) {
             SessionSnapshot snapshot;
-            try (Session first = Session.open(models.get(), scenario, options)) {
+            try (Session first = Session.open(models.get(), scenario, options.withSnapshots(true))) {
                 assertTrue(first.runSteps(k).isEmpty(), name + ": the run ended before step " + k + " of " + steps);
                 assertEquals(k, first.stepsTaken(), name);
                 snapshot = SessionSnapshot.parse(name + "@" + k, first.snapshot().toJson());

@@ -31,7 +31,7 @@ class InteractionSnapshotTest {
     void aRestoredDialogueKeepsTheProposalTheFocusAndTheTurns(@TempDir Path dir) {
         Path file = dir.resolve("errand.dialogue.json");
         String focus;
-        try (Interaction i = Interaction.open(errand(), InteractionOptions.sandboxed())) {
+        try (Interaction i = Interaction.open(errand(), InteractionOptions.sandboxed().withSnapshots(true))) {
             i.task("Deliver", Map.of("door", new Interaction.Js("world.door")));
             assertInstanceOf(Reply.Advice.ProposeExecute.class, i.next().advice().orElseThrow());
             focus = i.focus().path();
@@ -50,8 +50,25 @@ class InteractionSnapshotTest {
     }
 
     @Test
-    void aFunctionMadeInTheDialogueIsRefusedByItsPath() {
+    void snapshotsAreAskedForWhenOpeningAndARestoredDialogueHasThem(@TempDir Path dir) throws IOException {
+        Path file = dir.resolve("errand.dialogue.json");
         try (Interaction i = Interaction.open(errand(), InteractionOptions.sandboxed())) {
+            IllegalStateException e = assertThrows(IllegalStateException.class, i::snapshot);
+            assertTrue(e.getMessage().contains("InteractionOptions.withSnapshots(true)"), e.getMessage());
+            assertEquals(false, ((org.reknit.script.GraalScriptRuntime) i.runtime()).keepsWorld(),
+                    "nothing is captured or walked for a snapshot");
+        }
+        try (Interaction i = Interaction.open(errand(), InteractionOptions.sandboxed().withSnapshots(true))) {
+            i.snapshot().write(file);
+        }
+        try (Interaction r = Interaction.restore(errand(), InteractionSnapshot.read(file), InteractionOptions.sandboxed())) {
+            assertTrue(r.snapshot().toJson().contains("\"turnsTaken\""), "a restored dialogue can be snapshot again");
+        }
+    }
+
+    @Test
+    void aFunctionMadeInTheDialogueIsRefusedByItsPath() {
+        try (Interaction i = Interaction.open(errand(), InteractionOptions.sandboxed().withSnapshots(true))) {
             i.eval("world.door.knock = function () { return 'knock'; }");
             InteractionException e = assertThrows(InteractionException.class, i::snapshot);
             assertTrue(e.getMessage().contains("world.door.knock is a function made after the init scripts ran"), e.getMessage());
@@ -61,7 +78,7 @@ class InteractionSnapshotTest {
     @Test
     void changedModelsAndOtherFilesAreRefused(@TempDir Path dir) throws IOException {
         InteractionSnapshot snapshot;
-        try (Interaction i = Interaction.open(errand(), InteractionOptions.sandboxed())) {
+        try (Interaction i = Interaction.open(errand(), InteractionOptions.sandboxed().withSnapshots(true))) {
             i.task("Deliver", Map.of("door", new Interaction.Js("world.door")));
             snapshot = i.snapshot();
         }

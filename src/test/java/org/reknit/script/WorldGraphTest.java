@@ -22,7 +22,7 @@ class WorldGraphTest {
 
     /** A runtime after the init scripts, as a session makes it. */
     static GraalScriptRuntime started(String init) {
-        GraalScriptRuntime js = new GraalScriptRuntime(ScriptPolicy.sandboxed());
+        GraalScriptRuntime js = new GraalScriptRuntime(ScriptPolicy.sandboxed().withSnapshots(true));
         js.runGlobal(init, "init");
         js.rememberInitWorld();
         return js;
@@ -135,7 +135,7 @@ class WorldGraphTest {
 
     @Test
     void javaObjectsOfTrustedScriptsAreRefused() {
-        try (GraalScriptRuntime js = new GraalScriptRuntime(ScriptPolicy.trusting())) {
+        try (GraalScriptRuntime js = new GraalScriptRuntime(ScriptPolicy.trusting().withSnapshots(true))) {
             js.runGlobal("var world = { ok: 1 };", "init");
             js.rememberInitWorld();
             js.runGlobal("world.out = java.lang.System.out;", "run");

@@ -62,7 +62,7 @@ public final class SnapshotBench {
     }
 
     private void measure(Case c, int rounds, int n) {
-        RunOptions options = RunOptions.defaults();
+        RunOptions options = RunOptions.defaults().withSnapshots(true);
         LoadResult models = c.models().get();
         long steps;
         try (Session whole = Session.open(models, c.scenario(), options)) {
