@@ -29,7 +29,8 @@ import org.reknit.trace.EventStream;
  * <ul>
  *   <li>{@code warm N}: the door repair, from the breakdown to the spliced plan, N times in one warm JVM;
  *   each time a fresh session is run up to the breakdown (not timed), then only {@code Repairer.repair()} is timed;</li>
- *   <li>{@code cold}: one fresh JVM: the phases up to and including the first repair, each timed once;</li>
+ *   <li>{@code cold [snapshots]}: one fresh JVM: the phases up to and including the first repair, each timed once;
+ *   with {@code snapshots}, the runtimes are made able to be snapshot (what that costs an open);</li>
  *   <li>{@code process N JAR}: {@code java -jar JAR run} of the door as a child process, N times, and
  *   {@code java -jar JAR --version} for the JVM and command-line start alone.</li>
  * </ul>
@@ -43,10 +44,10 @@ public final class RepairBench {
         String mode = args.length > 0 ? args[0] : "warm";
         switch (mode) {
             case "warm" -> warm(args.length > 1 ? Integer.parseInt(args[1]) : 200);
-            case "cold" -> cold();
+            case "cold" -> cold(args.length > 1 && args[1].equals("snapshots"));
             case "process" -> process(args.length > 1 ? Integer.parseInt(args[1]) : 10,
                     args.length > 2 ? args[2] : "target/reknit-0.1.0-SNAPSHOT.jar");
-            default -> throw new IllegalArgumentException("mode: warm [N] | cold | process [N] [JAR]");
+            default -> throw new IllegalArgumentException("mode: warm [N] | cold [snapshots] | process [N] [JAR]");
         }
     }
 
@@ -125,7 +126,8 @@ public final class RepairBench {
 
     // ------------------------------------------------------------------ cold
 
-    private static void cold() {
+    /** @param snapshots whether the runtimes can be snapshot (RunOptions.withSnapshots), which costs every open */
+    private static void cold(boolean snapshots) {
         long jvmStart = ManagementFactory.getRuntimeMXBean().getStartTime();
         long sinceStart = System.currentTimeMillis() - jvmStart;
         long t = System.nanoTime();
@@ -133,7 +135,7 @@ public final class RepairBench {
         Scenario scenario = ScenarioParser.parse(SCENARIO);
         long load = lap(t);
         t = System.nanoTime();
-        try (GraalScriptRuntime js = new GraalScriptRuntime(ScriptPolicy.sandboxed())) {
+        try (GraalScriptRuntime js = new GraalScriptRuntime(ScriptPolicy.sandboxed().withSnapshots(snapshots))) {
             js.evalGlobal("1 + 1", "warm-up");
         }
         long graal = lap(t);
@@ -141,7 +143,7 @@ public final class RepairBench {
         PrologStripsPlanner planner = new PrologStripsPlanner();
         long prolog = lap(t);
         t = System.nanoTime();
-        Session s = Session.open(loaded, scenario, RunOptions.defaults(), planner);
+        Session s = Session.open(loaded, scenario, RunOptions.defaults().withSnapshots(snapshots), planner);
         long open = lap(t);
         t = System.nanoTime();
         Breakdown b = toBreakdown(s);
@@ -155,7 +157,7 @@ public final class RepairBench {
         String outcome = s.run().outcome().label();
         long rest = lap(t);
         s.close();
-        System.out.printf(Locale.ROOT, "cold (fresh JVM): jvm start to main %d ms; load model+scenario %s ms; first GraalJS context %s ms;"
+        System.out.printf(Locale.ROOT, (snapshots ? "cold with snapshots" : "cold") + " (fresh JVM): jvm start to main %d ms; load model+scenario %s ms; first GraalJS context %s ms;"
                         + " first tuProlog engine %s ms; session open %s ms; run to the breakdown %s ms; first repair %s ms"
                         + " (planner %s ms); rest of the run %s ms; %s%n",
                 sinceStart, ms(load), ms(graal), ms(prolog), ms(open), ms(toBreakdown), ms(repair), ms(plannerMicros), ms(rest), outcome);

@@ -42,6 +42,16 @@ public final class ScriptBench {
         }
         report("later sandboxed runtime (median of 30 after 20 warm-up, incl. close)", median(later), "ms");
 
+        List<Double> laterWithSnapshots = new ArrayList<>();
+        for (int i = 0; i < 50; i++) {
+            long s = System.nanoTime();
+            new GraalScriptRuntime(ScriptPolicy.sandboxed().withSnapshots(true)).close();
+            if (i >= 20) {
+                laterWithSnapshots.add((System.nanoTime() - s) / 1e6);
+            }
+        }
+        report("later sandboxed runtime with snapshots (median of 30 after 20, incl. close)", median(laterWithSnapshots), "ms");
+
         long tt = System.nanoTime();
         new GraalScriptRuntime(ScriptPolicy.trusting()).close();
         report("first trusted runtime (second engine)", (System.nanoTime() - tt) / 1e6, "ms");
