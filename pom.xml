@@ -161,7 +161,10 @@
         <version>3.13.0</version>
         <configuration>
           <release>17</release>
-          <compilerArgs><arg>-Xlint:all,-serial,-processing</arg></compilerArgs>
+          <!-- stringConcat=inline (JEP 280's StringBuilder code, not invokedynamic): each concatenation's first run
+               otherwise spins method handles, which a run of one model pays for in its first second (a cold door
+               run: 14 % less CPU to load the model, 6 % to open the session; docs/ARCHITECTURE.md, "session 6"). -->
+          <compilerArgs><arg>-Xlint:all,-serial,-processing</arg><arg>-XDstringConcat=inline</arg></compilerArgs>
         </configuration>
       </plugin>
       <plugin>

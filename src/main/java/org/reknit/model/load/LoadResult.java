@@ -22,7 +22,9 @@ public record LoadResult(List<TaskModel> models, List<Diagnostic> diagnostics, M
     public LoadResult {
         models = List.copyOf(models);
         diagnostics = List.copyOf(diagnostics);
-        digests = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(digests));
+        // ModelDigests is unmodifiable already, and works them out only when asked (snapshots).
+        digests = digests instanceof ModelDigests ? digests
+                : java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(digests));
     }
 
     /** Without digests (models not read by {@link ModelLoader}). */

@@ -70,9 +70,9 @@ public final class ModelLoader {
 
     private LoadResult loadSources(List<Source> sources, Diagnostics diagnostics) {
         List<TaskModel> models = new ArrayList<>();
-        Map<String, String> digests = new LinkedHashMap<>();
+        List<ModelDigests.Document> documents = new ArrayList<>();
         for (Source s : sources) {
-            digests.put(s.name, digest(s));
+            documents.add(new ModelDigests.Document(s.name, s.text, s.properties));
             DocumentReader reader = new DocumentReader(s.name, diagnostics, limits);
             SchemaFeed schema = SchemaCheck.feed(s.name);
             TaskModel model = reader.read(s.text, s.properties, schema);
@@ -83,19 +83,7 @@ public final class ModelLoader {
         List<TaskModel> resolved = TaskRefResolver.resolve(models, diagnostics);
         new MeaningCheck(resolved, diagnostics).run();
         List<org.reknit.model.Diagnostic> sorted = DiagnosticOrder.sort(diagnostics.all(), sources.stream().map(s -> s.name).toList());
-        return new LoadResult(resolved, sorted, new ModelSet(resolved), digests);
-    }
-
-    /** SHA-256 of the text as loaded and of its companion properties (both change what the model means). */
-    private static String digest(Source s) {
-        try {
-            java.security.MessageDigest sha = java.security.MessageDigest.getInstance("SHA-256");
-            sha.update(s.text.getBytes(StandardCharsets.UTF_8));
-            new java.util.TreeMap<>(s.properties).forEach((k, v) -> sha.update(("\n" + k + "=" + v).getBytes(StandardCharsets.UTF_8)));
-            return java.util.HexFormat.of().formatHex(sha.digest());
-        } catch (java.security.NoSuchAlgorithmException e) {
-            throw new IllegalStateException("every Java has SHA-256", e);
-        }
+        return new LoadResult(resolved, sorted, new ModelSet(resolved), new ModelDigests(documents));
     }
 
     /** The file's text, or null when it cannot be read (the reason is reported). */
