@@ -70,9 +70,9 @@ public final class ModelLoader {
 
     private LoadResult loadSources(List<Source> sources, Diagnostics diagnostics) {
         List<TaskModel> models = new ArrayList<>();
-        DocumentDigests digests = new DocumentDigests();
+        List<ModelDigests.Document> documents = new ArrayList<>();
         for (Source s : sources) {
-            digests.add(s.name, s.text, s.properties);
+            documents.add(new ModelDigests.Document(s.name, s.text, s.properties));
             DocumentReader reader = new DocumentReader(s.name, diagnostics, limits);
             SchemaFeed schema = SchemaCheck.feed(s.name);
             TaskModel model = reader.read(s.text, s.properties, schema);
@@ -83,7 +83,7 @@ public final class ModelLoader {
         List<TaskModel> resolved = TaskRefResolver.resolve(models, diagnostics);
         new MeaningCheck(resolved, diagnostics).run();
         List<org.reknit.model.Diagnostic> sorted = DiagnosticOrder.sort(diagnostics.all(), sources.stream().map(s -> s.name).toList());
-        return new LoadResult(resolved, sorted, new ModelSet(resolved), digests);
+        return new LoadResult(resolved, sorted, new ModelSet(resolved), new ModelDigests(documents));
     }
 
     /** The file's text, or null when it cannot be read (the reason is reported). */
