@@ -47,8 +47,13 @@ public final class OneThreadAtATime {
         return e.getMessage() != null && e.getMessage().startsWith("Multi threaded access");
     }
 
+    /**
+     * Leaves, when {@code entered} (what {@link #enter} returned). A release store is enough: only the thread
+     * inside writes null, and what it did inside is visible to whichever thread's compare-and-set finds the
+     * null; the full fence of a volatile store would only make the thread inside wait for its own store.
+     */
     public void leave(boolean entered) {
-        if (entered) inside.set(null);
+        if (entered) inside.setRelease(null);
     }
 
     /** A second thread used a session (or its script runtime) while another thread was inside it. */

@@ -55,53 +55,83 @@ final class TimedExecutor {
      * becomes a {@link ScriptFailure} of {@code origin} (or {@link RunBudgetSpent}, {@link ScriptRuntimeClosed}).
      * A failure is translated while the call's ticket still runs, because describing a thrown value may
      * run a Proxy's trap. Re-entrant calls (a trusted script calling Java that calls the runtime) run under
-     * the outer call's budget. The hot path: two volatile writes and a CAS for the clock.
+     * the outer call's budget.
+     * <p>
+     * The hot path: a volatile read for closed, a CAS to enter (none when the thread is inside already, as in
+     * a session's run), a release store and a CAS for the clock, a plain store to leave. Everything else is
+     * in methods of its own, so that this one stays small enough for the JIT to inline into its callers:
+     * there {@code access} is a constant, and the call through it is direct instead of megamorphic.
      */
     Value timed(String origin, int userLines, Access access, Value target, Object a, Object b) {
         // requireOpen() without its confinement check: enter() refuses another thread the same way.
         if (closed) throw new ScriptRuntimeClosed();
         boolean entered = confinement.enter();
         try {
-            return timedOnOneThread(origin, userLines, access, target, a, b);
+            long ticket = startClock();
+            Value result;
+            depth++;
+            try {
+                result = access.run(target, a, b);
+            } catch (RuntimeException e) {
+                throw failed(e, ticket, origin, userLines, access, a);
+            } catch (Error e) {
+                stopClockAfter(ticket);
+                throw e;
+            } finally {
+                depth--;
+            }
+            stopClock(ticket, null, origin, access, a);
+            return result;
         } finally {
             confinement.leave(entered);
         }
     }
 
-    private Value timedOnOneThread(String origin, int userLines, Access access, Value target, Object a, Object b) {
-        boolean clocked = watchdog != null && depth == 0;
-        if (clocked && watchdog.spent() != null) {
-            throw budgetSpent();
-        }
-        long ticket = clocked ? watchdog.start() : 0;
-        depth++;
-        Value result = null;
-        RuntimeException failure = null;
-        try {
-            result = access.run(target, a, b);
-        } catch (PolyglotException e) {
-            failure = closed ? new ScriptRuntimeClosed() : translated(e, who(origin, access, a), userLines);
-        } catch (UnsupportedOperationException e) {
+    /** No ticket: the call is not clocked (no watchdog, or it runs inside an outer call, under its clock). */
+    private static final long UNCLOCKED = 0;
+
+    /** Starts the clock of an outermost call, refusing it when the run's budget is spent. */
+    private long startClock() {
+        if (watchdog == null || depth > 0) return UNCLOCKED;
+        if (watchdog.anySpent()) throw budgetSpent();
+        return watchdog.start();
+    }
+
+    /**
+     * Stops the call's clock. When the watchdog had claimed the call as overdue (it interrupted it, or is
+     * about to), the call ends in what ran out, whatever it returned or threw ({@code failure}, or null).
+     */
+    private void stopClock(long ticket, RuntimeException failure, String origin, Access access, Object a) {
+        if (ticket == UNCLOCKED || watchdog.finish(ticket)) return;
+        if (closed) throw new ScriptRuntimeClosed();
+        if (watchdog.anySpent()) throw budgetSpent();
+        throw failure instanceof ScriptFailure f && f.reason() == ScriptFailure.Reason.TIMEOUT ? f
+                : failures.timeout(who(origin, access, a));
+    }
+
+    /** Stops the clock of a call that ends in a throwable passed on as it is. */
+    private void stopClockAfter(long ticket) {
+        if (ticket != UNCLOCKED) watchdog.finish(ticket);
+    }
+
+    /** What a call that threw {@code e} ends in; the clock is stopped after the failure was described. */
+    private RuntimeException failed(RuntimeException e, long ticket, String origin, int userLines, Access access, Object a) {
+        RuntimeException failure;
+        if (e instanceof PolyglotException p) {
+            failure = closed ? new ScriptRuntimeClosed() : translated(p, who(origin, access, a), userLines);
+        } else if (e instanceof UnsupportedOperationException) {
             failure = new ScriptFailure(ScriptFailure.Reason.THREW, who(origin, access, a), refusedChange(access, a));
-        } catch (IllegalStateException e) {
-            if (!closed) throw OneThreadAtATime.isGraalMultiThreadRefusal(e) ? confinement.refusal() : e;
+        } else if (e instanceof IllegalStateException refused && !closed) {
+            stopClockAfter(ticket);
+            return OneThreadAtATime.isGraalMultiThreadRefusal(refused) ? confinement.refusal() : refused;
+        } else if (e instanceof IllegalStateException) {
             failure = new ScriptRuntimeClosed();
-        } catch (RuntimeException | Error e) {
-            if (clocked) watchdog.finish(ticket);
-            throw e;
-        } finally {
-            depth--;
+        } else {
+            stopClockAfter(ticket);
+            return e;
         }
-        if (clocked && !watchdog.finish(ticket)) {
-            if (closed) throw new ScriptRuntimeClosed();
-            if (watchdog.spent() != null) throw budgetSpent();
-            throw failure instanceof ScriptFailure f && f.reason() == ScriptFailure.Reason.TIMEOUT ? f
-                    : failures.timeout(who(origin, access, a));
-        }
-        if (failure != null) {
-            throw failure;
-        }
-        return result;
+        stopClock(ticket, failure, origin, access, a);
+        return failure;
     }
 
     /** Whose failure it is: the script's origin, or for a slot access what was done to which key. */

@@ -93,6 +93,14 @@ final class Watchdog implements AutoCloseable, WatchdogThread.Watched {
         return spent;
     }
 
+    /**
+     * Whether a run budget is spent: what every call asks. A boolean, not the kind, because the JIT does not
+     * inline a method whose return type is not loaded yet, and {@link RunBudget.Kind} is loaded only once spent.
+     */
+    boolean anySpent() {
+        return spent != null;
+    }
+
     long limitMillis(RunBudget.Kind kind) {
         return (kind == RunBudget.Kind.WALL_TIME ? wallLimitNanos : scriptLimitNanos) / 1_000_000L;
     }
