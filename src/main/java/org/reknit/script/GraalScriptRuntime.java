@@ -116,7 +116,7 @@ public final class GraalScriptRuntime implements ScriptRuntime {
     @Override
     public Object call(CompiledScript script, Object... arguments) {
         GraalCompiledScript own = own(script);
-        Value result = executor.timed(own.origin(), Integer.MAX_VALUE, TimedExecutor.EXECUTE, own.function(), arguments, null);
+        Value result = executor.call(own.origin(), own.function(), arguments);
         return own.mode() == ScriptMode.PROGRAM ? helpers.undefined : result;
     }
 
@@ -124,7 +124,7 @@ public final class GraalScriptRuntime implements ScriptRuntime {
     @Override
     public Truth condition(CompiledScript script, Object... arguments) {
         GraalCompiledScript own = own(script);
-        Value result = executor.timed(own.origin(), Integer.MAX_VALUE, TimedExecutor.EXECUTE, own.function(), arguments, null);
+        Value result = executor.call(own.origin(), own.function(), arguments);
         if (result.isBoolean()) {
             return Truth.of(result.asBoolean());
         }

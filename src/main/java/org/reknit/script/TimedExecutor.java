@@ -87,6 +87,11 @@ final class TimedExecutor {
         }
     }
 
+    /** Calls a compiled script's function: every condition and every script the engine runs. */
+    Value call(String origin, Value function, Object[] arguments) {
+        return timed(origin, Integer.MAX_VALUE, EXECUTE, function, arguments, null);
+    }
+
     /** No ticket: the call is not clocked (no watchdog, or it runs inside an outer call, under its clock). */
     private static final long UNCLOCKED = 0;
 

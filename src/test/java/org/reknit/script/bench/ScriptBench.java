@@ -15,8 +15,9 @@ import org.reknit.script.Truth;
 
 /**
  * Rerunnable figures for docs/SCRIPTS.md: runtime creation (first and later), one condition
- * evaluation through the runtime with and without the watchdog, and raw {@code Value.execute} as the
- * floor. Run with scripts/bench-scripts; it prints one line per figure, medians over rounds.
+ * evaluation through the runtime with and without the watchdog (also from a thread already inside the
+ * runtime's confinement, as a session's run is), and raw {@code Value.execute} as the floor. Run with
+ * scripts/bench-scripts; it prints one line per figure, medians over rounds.
  */
 public final class ScriptBench {
     private static final String CONDITION = "world.door1.open && !world.door1.locked && $this.ready";
@@ -55,7 +56,8 @@ public final class ScriptBench {
             List<Runnable> variants = List.of(condition(on, CONDITION, callsPerRound),
                     condition(off, CONDITION, callsPerRound), condition(trusted, CONDITION, callsPerRound),
                     rawExecute(raw, callsPerRound), condition(on, "true", callsPerRound),
-                    condition(off, "true", callsPerRound));
+                    condition(off, "true", callsPerRound), inside(on, condition(on, CONDITION, callsPerRound)),
+                    inside(off, condition(off, "true", callsPerRound)));
             List<List<Double>> perCall = new ArrayList<>();
             variants.forEach(v -> perCall.add(new ArrayList<>()));
             for (int r = 0; r < rounds + 5; r++) {
@@ -81,6 +83,10 @@ public final class ScriptBench {
             report("condition `true`, watchdog on", trivialOn, "ns");
             report("condition `true`, no watchdog", trivialOff, "ns");
             report("watchdog overhead per call, trivial condition (on - off)", trivialOn - trivialOff, "ns");
+            // A session's run enters the runtime's confinement once, so its calls skip the compare-and-set.
+            report("condition via runtime, sandboxed, watchdog on, thread inside (a session's run)", median(perCall.get(6)), "ns");
+            report("runtime overhead per call over raw, thread inside (on inside - raw)", median(perCall.get(6)) - rawNs, "ns");
+            report("condition `true`, no watchdog, thread inside (a session's run)", median(perCall.get(7)), "ns");
         }
     }
 
@@ -98,6 +104,18 @@ public final class ScriptBench {
             }
             if (trues != calls) {
                 throw new IllegalStateException("condition was not true");
+            }
+        };
+    }
+
+    /** The calls made by a thread already inside the runtime's confinement, as a session's run is. */
+    private static Runnable inside(GraalScriptRuntime js, Runnable calls) {
+        return () -> {
+            boolean entered = js.confinement().enter();
+            try {
+                calls.run();
+            } finally {
+                js.confinement().leave(entered);
             }
         };
     }
