@@ -58,7 +58,7 @@ final class TimedExecutor {
      * the outer call's budget.
      * <p>
      * The hot path: a volatile read for closed, a CAS to enter (none when the thread is inside already, as in
-     * a session's run), a release store and a CAS for the clock, a plain store to leave. Everything else is
+     * a session's run), a release store and a CAS for the clock, a release store to leave. Everything else is
      * in methods of its own, so that this one stays small enough for the JIT to inline into its callers:
      * there {@code access} is a constant, and the call through it is direct instead of megamorphic.
      */
