@@ -210,9 +210,20 @@ public final class Engine {
     /**
      * Does the next thing: runs one primitive, or makes one change to the tree, or says why it cannot. A
      * {@link ScriptFailure} that escapes (the engine could not read or write a script value: a getter that
-     * throws or loops, a frozen {@code $this}) names the task the engine was at.
+     * throws or loops, a frozen {@code $this}) names the task the engine was at. While one thread is in a step,
+     * another's {@code step()} is refused at once ({@link ScriptRuntime#enter}) and changes nothing.
      */
     public StepResult step() {
+        // One claim of the runtime per step: a second thread is refused here, before the step touches the tree.
+        boolean entered = runtime.enter();
+        try {
+            return stepInside();
+        } finally {
+            runtime.leave(entered);
+        }
+    }
+
+    private StepResult stepInside() {
         at = null;
         try {
             return advance();

@@ -151,6 +151,16 @@ public final class GraalScriptRuntime implements ScriptRuntime {
         return executor.confinement();
     }
 
+    @Override
+    public boolean enter() {
+        return executor.confinement().enter();
+    }
+
+    @Override
+    public void leave(boolean entered) {
+        executor.confinement().leave(entered);
+    }
+
     /** The failure for a spent run budget ({@link #budgetSpentKind()} not null). */
     public RunBudgetSpent budgetSpent() {
         return executor.budgetSpent();

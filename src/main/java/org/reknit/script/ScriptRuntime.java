@@ -23,6 +23,22 @@ public interface ScriptRuntime extends AutoCloseable {
     default void precompile(List<ScriptRequest> requests) {
     }
 
+    /**
+     * Makes the calling thread the one inside this runtime until {@link #leave}, for a piece of work of many calls
+     * (an engine step): a second thread is then refused at the start of its own piece, before it changes anything,
+     * and the calls inside pay a read each instead of a claim each. A runtime without confinement does nothing.
+     *
+     * @return whether this call made the thread the one inside (pass it to {@link #leave})
+     * @throws IllegalStateException when another thread is inside
+     */
+    default boolean enter() {
+        return false;
+    }
+
+    /** Ends what {@link #enter} began; {@code entered} is what it returned. */
+    default void leave(boolean entered) {
+    }
+
     /** Calls a compiled script; for an expression the result is its value, for a program undefined. */
     Object call(CompiledScript script, Object... arguments);
 

@@ -82,6 +82,37 @@ class SessionThreadsTest {
         }
     }
 
+    @Test
+    void aSecondThreadsEngineStepIsRefusedBeforeItChangesAnything(@TempDir Path dir) throws Exception {
+        Path model = dir.resolve("waits.xml");
+        Files.writeString(model, WAITING_MODEL.replace("waitInside()", "waitInsideStep()"));
+        LoadResult loaded = new ModelLoader().load(List.of(model));
+        assertTrue(loaded.ok(), String.valueOf(loaded.errors()));
+        Scenario scenario = ScenarioParser.parse("threads.json", "{ \"goal\": \"Waits\" }");
+        try (Session session = Session.open(loaded, scenario,
+                RunOptions.defaults().withTrust(true).withScriptTimeout(java.time.Duration.ofSeconds(60)))) {
+            List<String> emittedBy = new java.util.concurrent.CopyOnWriteArrayList<>();
+            session.subscribe(event -> emittedBy.add(Thread.currentThread().getName()));
+            CompletableFuture<Void> first = CompletableFuture.runAsync(() -> {
+                for (int i = 0; i < 20 && !(session.engine().step() instanceof org.reknit.engine.StepResult.Finished); i++) { }
+            });
+            assertTrue(ThreadGate.STEP_INSIDE.await(30, TimeUnit.SECONDS), "the first thread is inside the primitive");
+            String me = Thread.currentThread().getName();
+            UsedFromTwoThreads refused = assertThrows(UsedFromTwoThreads.class, () -> session.engine().step());
+            assertTrue(refused.getMessage().contains("is in use by thread"), refused.getMessage());
+            assertTrue(!emittedBy.contains(me), "the refused step emitted nothing: " + emittedBy);
+            boolean atAScriptCall = java.util.Arrays.stream(refused.getStackTrace())
+                    .anyMatch(f -> f.getClassName().endsWith(".TimedExecutor"));
+            assertTrue(!atAScriptCall, "refused as the step begins, not at its first script call");
+            ThreadGate.STEP_RELEASE.countDown();
+            first.get(30, TimeUnit.SECONDS);
+            assertEquals(Boolean.TRUE, session.engine().runtime().toJava(
+                    session.engine().runtime().evalGlobal("world.done", "after")), "the first thread's steps finished");
+        } finally {
+            ThreadGate.STEP_RELEASE.countDown();
+        }
+    }
+
     private static String describe(CompletableFuture<RunReport> f) {
         try {
             RunReport r = f.get();

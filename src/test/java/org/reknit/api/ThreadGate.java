@@ -11,6 +11,15 @@ public final class ThreadGate {
     private ThreadGate() {
     }
 
+    static final CountDownLatch STEP_INSIDE = new CountDownLatch(1);
+    static final CountDownLatch STEP_RELEASE = new CountDownLatch(1);
+
+    /** As {@link #waitInside()}, for a second test (a latch opens once). */
+    public static void waitInsideStep() throws InterruptedException {
+        STEP_INSIDE.countDown();
+        STEP_RELEASE.await(30, TimeUnit.SECONDS);
+    }
+
     public static void waitInside() throws InterruptedException {
         INSIDE.countDown();
         RELEASE.await(30, TimeUnit.SECONDS);
