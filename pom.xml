@@ -163,7 +163,7 @@
           <release>17</release>
           <!-- stringConcat=inline (JEP 280's StringBuilder code, not invokedynamic): each concatenation's first run
                otherwise spins method handles, which a run of one model pays for in its first second (a cold door
-               run: 14 % less CPU to load the model, 6 % to open the session; docs/ARCHITECTURE.md, "session 6"). -->
+               run: 14 % less CPU to load the model, 6 % to open the session; docs/REDESIGN-FIGURES.md, "Cold runs, session 6"). -->
           <compilerArgs><arg>-Xlint:all,-serial,-processing</arg><arg>-XDstringConcat=inline</arg></compilerArgs>
         </configuration>
       </plugin>
