@@ -43,16 +43,6 @@ public final class ScriptBench {
         }
         report("later sandboxed runtime (median of 30 after 20 warm-up, incl. close)", median(later), "ms");
 
-        List<Double> laterWithSnapshots = new ArrayList<>();
-        for (int i = 0; i < 50; i++) {
-            long s = System.nanoTime();
-            new GraalScriptRuntime(ScriptPolicy.sandboxed().withSnapshots(true)).close();
-            if (i >= 20) {
-                laterWithSnapshots.add((System.nanoTime() - s) / 1e6);
-            }
-        }
-        report("later sandboxed runtime with snapshots (median of 30 after 20, incl. close)", median(laterWithSnapshots), "ms");
-
         long tt = System.nanoTime();
         new GraalScriptRuntime(ScriptPolicy.trusting()).close();
         report("first trusted runtime (second engine)", (System.nanoTime() - tt) / 1e6, "ms");
@@ -98,6 +88,18 @@ public final class ScriptBench {
             report("runtime overhead per call over raw, thread inside (on inside - raw)", median(perCall.get(6)) - rawNs, "ns");
             report("condition `true`, no watchdog, thread inside (a session's run)", median(perCall.get(7)), "ns");
         }
+
+        // Last: the snapshot runtimes run JavaScript the others never run, which would change how the JIT
+        // compiles GraalJS's interpreter for the per-call figures above.
+        List<Double> laterWithSnapshots = new ArrayList<>();
+        for (int i = 0; i < 50; i++) {
+            long s = System.nanoTime();
+            new GraalScriptRuntime(ScriptPolicy.sandboxed().withSnapshots(true)).close();
+            if (i >= 20) {
+                laterWithSnapshots.add((System.nanoTime() - s) / 1e6);
+            }
+        }
+        report("later sandboxed runtime with snapshots (median of 30 after 20, incl. close)", median(laterWithSnapshots), "ms");
     }
 
     private static Runnable condition(GraalScriptRuntime js, String condition, int calls) {
