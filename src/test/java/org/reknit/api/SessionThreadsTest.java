@@ -34,8 +34,12 @@ class SessionThreadsTest {
             """;
 
     private static LoadResult load(Path dir) throws Exception {
-        Path model = dir.resolve("slow.xml");
-        Files.writeString(model, MODEL);
+        return load(dir, "slow.xml", MODEL);
+    }
+
+    private static LoadResult load(Path dir, String name, String xml) throws Exception {
+        Path model = dir.resolve(name);
+        Files.writeString(model, xml);
         LoadResult loaded = new ModelLoader().load(List.of(model));
         assertTrue(loaded.ok(), String.valueOf(loaded.errors()));
         return loaded;
@@ -59,10 +63,7 @@ class SessionThreadsTest {
 
     @Test
     void aSecondThreadIsToldTheSessionIsInUseAndTheFirstFinishes(@TempDir Path dir) throws Exception {
-        Path model = dir.resolve("waits.xml");
-        Files.writeString(model, WAITING_MODEL);
-        LoadResult loaded = new ModelLoader().load(List.of(model));
-        assertTrue(loaded.ok(), String.valueOf(loaded.errors()));
+        LoadResult loaded = load(dir, "waits.xml", WAITING_MODEL);
         Scenario scenario = ScenarioParser.parse("threads.json", "{ \"goal\": \"Waits\" }");
         try (Session session = Session.open(loaded, scenario,
                 RunOptions.defaults().withTrust(true).withScriptTimeout(java.time.Duration.ofSeconds(60)))) {
@@ -84,10 +85,7 @@ class SessionThreadsTest {
 
     @Test
     void aSecondThreadsEngineStepIsRefusedBeforeItChangesAnything(@TempDir Path dir) throws Exception {
-        Path model = dir.resolve("waits.xml");
-        Files.writeString(model, WAITING_MODEL.replace("waitInside()", "waitInsideStep()"));
-        LoadResult loaded = new ModelLoader().load(List.of(model));
-        assertTrue(loaded.ok(), String.valueOf(loaded.errors()));
+        LoadResult loaded = load(dir, "waits.xml", WAITING_MODEL.replace("waitInside()", "waitInsideStep()"));
         Scenario scenario = ScenarioParser.parse("threads.json", "{ \"goal\": \"Waits\" }");
         try (Session session = Session.open(loaded, scenario,
                 RunOptions.defaults().withTrust(true).withScriptTimeout(java.time.Duration.ofSeconds(60)))) {

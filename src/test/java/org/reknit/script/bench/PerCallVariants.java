@@ -49,7 +49,8 @@ public final class PerCallVariants {
         return variants;
     }
 
-    private static Runnable condition(GraalScriptRuntime js, String condition, int calls) {
+    /** {@code calls} evaluations of {@code condition} (true with the bench's world), after the world's init. */
+    static Runnable condition(GraalScriptRuntime js, String condition, int calls) {
         js.runGlobal(INIT, "bench init");
         CompiledScript c = js.compile(condition, ScriptMode.EXPRESSION, List.of("$this"), "bench");
         Object self = js.newObject();

@@ -7,11 +7,8 @@ import java.util.List;
 import org.graalvm.polyglot.Context;
 import org.graalvm.polyglot.Engine;
 import org.graalvm.polyglot.Value;
-import org.reknit.script.CompiledScript;
 import org.reknit.script.GraalScriptRuntime;
-import org.reknit.script.ScriptMode;
 import org.reknit.script.ScriptPolicy;
-import org.reknit.script.Truth;
 
 /**
  * Rerunnable figures for docs/SCRIPTS.md: runtime creation (first and later), one condition
@@ -103,21 +100,7 @@ public final class ScriptBench {
     }
 
     private static Runnable condition(GraalScriptRuntime js, String condition, int calls) {
-        js.runGlobal(INIT, "bench init");
-        CompiledScript c = js.compile(condition, ScriptMode.EXPRESSION, List.of("$this"), "bench");
-        Object self = js.newObject();
-        js.put(self, "ready", true);
-        return () -> {
-            int trues = 0;
-            for (int i = 0; i < calls; i++) {
-                if (js.condition(c, self) == Truth.TRUE) {
-                    trues++;
-                }
-            }
-            if (trues != calls) {
-                throw new IllegalStateException("condition was not true");
-            }
-        };
+        return PerCallVariants.condition(js, condition, calls);
     }
 
     /** The calls made by a thread already inside the runtime's confinement, as a session's run is. */
