@@ -161,10 +161,9 @@
         <version>3.13.0</version>
         <configuration>
           <release>17</release>
-          <!-- stringConcat=inline (JEP 280's StringBuilder code, not invokedynamic): each concatenation's first run
-               otherwise spins method handles, which a run of one model pays for in its first second (a cold door
-               run: 14 % less CPU to load the model, 6 % to open the session; docs/REDESIGN-FIGURES.md, "Cold runs, session 6"). -->
-          <compilerArgs><arg>-Xlint:all,-serial,-processing</arg><arg>-XDstringConcat=inline</arg></compilerArgs>
+          <!-- Not -XDstringConcat=inline: it saves a cold run about 40 ms of CPU but costs the experiment 3-10 % of its
+               throughput (docs/REDESIGN-FIGURES.md, "Quiet rerun, session 6"). -->
+          <compilerArgs><arg>-Xlint:all,-serial,-processing</arg></compilerArgs>
         </configuration>
       </plugin>
       <plugin>
